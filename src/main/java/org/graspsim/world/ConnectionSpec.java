@@ -1,0 +1,23 @@
+package org.graspsim.world;
+
+import java.util.Optional;
+import org.graspsim.core.SourceLocation;
+
+/**
+ * A {@code <connectTo>} of an instance: joins a connector of this instance (the child) to a
+ * connector of another instance (the parent), creating a joint there (thesis 6.1.4, listing 6.3).
+ *
+ * @param target the parent instance's name in the same scope; empty inside a prototype means the
+ *     enclosing prototype's own body
+ * @param connector the parent's connector; empty when the parent has exactly one free connector
+ * @param childConnector this instance's connector; empty means its base connector, and then
+ *     the child is placed so that the two frames coincide
+ * @param jointName the joint's local name; empty gives {@code parent.connector}
+ * @param where where it was declared
+ */
+public record ConnectionSpec(
+        Optional<String> target,
+        Optional<String> connector,
+        Optional<String> childConnector,
+        Optional<String> jointName,
+        SourceLocation where) {}

@@ -1,0 +1,74 @@
+package org.graspsim.world;
+
+import java.util.List;
+import java.util.Optional;
+import org.graspsim.core.SourceLocation;
+
+/**
+ * A prototype (thesis 6.1.2): the immutable description of an object that instances refer to.
+ * It has a rigid body of its own when it has at least one geometry block; its nested instances
+ * make it a composite (a finger of three links, a hand of five fingers).
+ *
+ * @param name the prototype's name, unique in the world
+ * @param geometries the geometry blocks forming its one rigid body (thesis 6.1.3); empty for a
+ *     pure composite
+ * @param material friction and restitution of its body
+ * @param isStatic whether its body is fixed in the world (infinite mass)
+ * @param connectors its connectors (not the base connector), in file order
+ * @param baseConnector its base connector, if any (thesis 6.1.4)
+ * @param instances nested instances (composite prototypes), in file order
+ * @param sensors sensor declarations
+ * @param actuators actuator declarations
+ * @param controllers controller declarations
+ * @param couplings joint coupling declarations
+ * @param where where it was declared
+ */
+public record Prototype(
+        String name,
+        List<GeometrySpec> geometries,
+        Material material,
+        boolean isStatic,
+        List<ConnectorSpec> connectors,
+        Optional<ConnectorSpec> baseConnector,
+        List<InstanceSpec> instances,
+        List<DeviceSpec> sensors,
+        List<DeviceSpec> actuators,
+        List<DeviceSpec> controllers,
+        List<DeviceSpec> couplings,
+        SourceLocation where) {
+    /** Copies the lists. */
+    public Prototype {
+        geometries = List.copyOf(geometries);
+        connectors = List.copyOf(connectors);
+        instances = List.copyOf(instances);
+        sensors = List.copyOf(sensors);
+        actuators = List.copyOf(actuators);
+        controllers = List.copyOf(controllers);
+        couplings = List.copyOf(couplings);
+    }
+
+    /**
+     * Tells whether the prototype makes a rigid body of its own.
+     *
+     * @return true when it has geometry
+     */
+    public boolean hasBody() {
+        return !geometries.isEmpty();
+    }
+
+    /**
+     * Finds a connector by name; the base connector is found by its name too ("base" unless
+     * named otherwise).
+     *
+     * @param connectorName the name
+     * @return the connector, if declared
+     */
+    public Optional<ConnectorSpec> connector(String connectorName) {
+        for (ConnectorSpec c : connectors) {
+            if (c.name().equals(connectorName)) {
+                return Optional.of(c);
+            }
+        }
+        return baseConnector.filter(b -> b.name().equals(connectorName));
+    }
+}

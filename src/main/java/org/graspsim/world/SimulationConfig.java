@@ -1,0 +1,58 @@
+package org.graspsim.world;
+
+import java.util.Map;
+import org.graspsim.core.math.Vec3;
+
+/**
+ * The configuration block of a world file.
+ *
+ * @param gravity gravity in cm/s², world frame (y is up: default (0, -981, 0))
+ * @param timestep the internal fixed step in s (default 1/500 s, the thesis's setting)
+ * @param iterations constraint solver iterations per step (default 80)
+ * @param camera the initial camera
+ * @param colours display colour per prototype name (prototypes not named get a default)
+ */
+public record SimulationConfig(
+        Vec3 gravity, double timestep, int iterations, Camera camera, Map<String, Colour> colours) {
+    /** Default gravity, cm/s². */
+    public static final Vec3 DEFAULT_GRAVITY = new Vec3(0, -981, 0);
+    /** Default timestep, s. */
+    public static final double DEFAULT_TIMESTEP = 1.0 / 500;
+    /** Default solver iterations. */
+    public static final int DEFAULT_ITERATIONS = 80;
+
+    /** Copies the map. */
+    public SimulationConfig {
+        colours = Map.copyOf(colours);
+    }
+
+    /**
+     * The defaults: thesis settings, camera looking at the origin from (0, 50, 150) cm.
+     *
+     * @return the default configuration
+     */
+    public static SimulationConfig defaults() {
+        return new SimulationConfig(
+                DEFAULT_GRAVITY, DEFAULT_TIMESTEP, DEFAULT_ITERATIONS, Camera.DEFAULT, Map.of());
+    }
+
+    /**
+     * The initial camera (thesis 6.1.1).
+     *
+     * @param position eye position, cm, world frame
+     * @param target point looked at, cm, world frame
+     */
+    public record Camera(Vec3 position, Vec3 target) {
+        /** Looks at the origin from (0, 50, 150) cm. */
+        public static final Camera DEFAULT = new Camera(new Vec3(0, 50, 150), Vec3.ZERO);
+    }
+
+    /**
+     * An RGB colour.
+     *
+     * @param r red 0..1
+     * @param g green 0..1
+     * @param b blue 0..1
+     */
+    public record Colour(double r, double g, double b) {}
+}
