@@ -1,0 +1,129 @@
+package org.graspsim.physics;
+
+import com.bulletphysics.dynamics.RigidBody;
+import com.bulletphysics.linearmath.Transform;
+import javax.vecmath.Vector3f;
+import org.graspsim.core.math.Pose;
+import org.graspsim.core.math.Vec3;
+import org.graspsim.world.BodyPlan;
+
+/**
+ * A rigid body of the physics world. Its JBullet frame (the "body frame") sits at the centre of
+ * mass, with axes along the principal axes of inertia (or, for a single primitive, along the
+ * primitive's own axes).
+ */
+public final class PhysicsBody {
+    private final BodyPlan plan;
+    private final RigidBody rigidBody;
+    private final MassProperties mass;
+    private final Pose bodyFrameInPrototype;
+    private final Transform scratch = new Transform();
+    private final Vector3f scratchVector = new Vector3f();
+
+    PhysicsBody(BodyPlan plan, RigidBody rigidBody, MassProperties mass, Pose bodyFrameInPrototype) {
+        this.plan = plan;
+        this.rigidBody = rigidBody;
+        this.mass = mass;
+        this.bodyFrameInPrototype = bodyFrameInPrototype;
+    }
+
+    /**
+     * The body's full hierarchical name.
+     *
+     * @return e.g. {@code hand/ff/distal}
+     */
+    public String name() {
+        return plan.name();
+    }
+
+    /**
+     * What the body was made from.
+     *
+     * @return the assembly plan
+     */
+    public BodyPlan plan() {
+        return plan;
+    }
+
+    /**
+     * Whether the body is fixed in the world.
+     *
+     * @return true for static bodies
+     */
+    public boolean isStatic() {
+        return plan.isStatic();
+    }
+
+    /**
+     * Mass properties in the prototype frame (for a static body: as if it were dynamic, mass 0
+     * when no masses were given).
+     *
+     * @return g, cm, g·cm²
+     */
+    public MassProperties massProperties() {
+        return mass;
+    }
+
+    /**
+     * The body frame (centre of mass, principal axes) relative to the prototype origin.
+     *
+     * @return the pose, cm
+     */
+    public Pose bodyFrameInPrototype() {
+        return bodyFrameInPrototype;
+    }
+
+    /**
+     * The body frame's pose in the world, read from the rigid body's world transform (not the
+     * extrapolated motion state).
+     *
+     * @return the pose, cm
+     */
+    public Pose pose() {
+        rigidBody.getWorldTransform(scratch);
+        return Converter.toPose(scratch);
+    }
+
+    /**
+     * The prototype origin's pose in the world.
+     *
+     * @return the pose, cm
+     */
+    public Pose prototypePose() {
+        return pose().times(bodyFrameInPrototype.inverse());
+    }
+
+    /**
+     * The linear velocity of the centre of mass.
+     *
+     * @return cm/s, world frame
+     */
+    public Vec3 linearVelocity() {
+        return Converter.toVec3(rigidBody.getLinearVelocity(scratchVector));
+    }
+
+    /**
+     * The angular velocity.
+     *
+     * @return rad/s, world frame
+     */
+    public Vec3 angularVelocity() {
+        return Converter.toVec3(rigidBody.getAngularVelocity(scratchVector));
+    }
+
+    /**
+     * Sets the velocities directly (state loading, tests, dragging); wakes the body.
+     *
+     * @param linear centre-of-mass velocity, cm/s, world frame
+     * @param angular rad/s, world frame
+     */
+    public void setVelocities(Vec3 linear, Vec3 angular) {
+        rigidBody.setLinearVelocity(Converter.toBullet(linear));
+        rigidBody.setAngularVelocity(Converter.toBullet(angular));
+        rigidBody.activate();
+    }
+
+    RigidBody rigidBody() {
+        return rigidBody;
+    }
+}

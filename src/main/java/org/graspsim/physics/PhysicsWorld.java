@@ -1,0 +1,228 @@
+package org.graspsim.physics;
+
+import com.bulletphysics.collision.broadphase.DbvtBroadphase;
+import com.bulletphysics.collision.dispatch.CollisionDispatcher;
+import com.bulletphysics.collision.dispatch.DefaultCollisionConfiguration;
+import com.bulletphysics.collision.narrowphase.ManifoldPoint;
+import com.bulletphysics.collision.narrowphase.PersistentManifold;
+import com.bulletphysics.dynamics.DiscreteDynamicsWorld;
+import com.bulletphysics.dynamics.RigidBody;
+import com.bulletphysics.dynamics.constraintsolver.SequentialImpulseConstraintSolver;
+import com.bulletphysics.dynamics.constraintsolver.SolverMode;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import javax.vecmath.Vector3f;
+import org.graspsim.core.Checks;
+import org.graspsim.core.math.Vec3;
+
+/**
+ * A JBullet world built from an assembled world description. Owned by one thread: the first
+ * thread that steps it; any other thread that steps it gets an {@link IllegalStateException}.
+ *
+ * <p>Each {@link #step(double)} runs exactly one internal JBullet step of the given length
+ * ({@code stepSimulation(dt, 0)}), so our loop owns the fixed step (see jbullet-notes.md).
+ */
+public final class PhysicsWorld {
+    private final DiscreteDynamicsWorld dynamics;
+    private final CollisionDispatcher dispatcher;
+    private final Map<String, PhysicsBody> bodies;
+    private final Map<String, PhysicsJoint> joints;
+    private volatile Thread owner;
+    private int iterations;
+
+    PhysicsWorld(DiscreteDynamicsWorld dynamics, CollisionDispatcher dispatcher,
+            Map<String, PhysicsBody> bodies, Map<String, PhysicsJoint> joints, int iterations) {
+        this.dynamics = dynamics;
+        this.dispatcher = dispatcher;
+        this.bodies = Collections.unmodifiableMap(new LinkedHashMap<>(bodies));
+        this.joints = Collections.unmodifiableMap(new LinkedHashMap<>(joints));
+        setIterations(iterations);
+        // a fixed solver order keeps runs bit-identical and snapshots exact
+        dynamics.getSolverInfo().solverMode &= ~SolverMode.SOLVER_RANDMIZE_ORDER;
+    }
+
+    /**
+     * Creates the JBullet objects that every world needs.
+     *
+     * @param gravity cm/s²
+     * @return a new empty dynamics world and its dispatcher
+     */
+    static DiscreteDynamicsWorld newDynamicsWorld(Vec3 gravity, CollisionDispatcher[] dispatcherOut) {
+        DefaultCollisionConfiguration config = new DefaultCollisionConfiguration();
+        CollisionDispatcher dispatcher = new CollisionDispatcher(config);
+        DiscreteDynamicsWorld w = new DiscreteDynamicsWorld(dispatcher, new DbvtBroadphase(),
+                new SequentialImpulseConstraintSolver(), config);
+        w.setGravity(Converter.toBullet(gravity));
+        dispatcherOut[0] = dispatcher;
+        return w;
+    }
+
+    /**
+     * Runs one physics step.
+     *
+     * @param dt the step length in s (&gt; 0)
+     */
+    public void step(double dt) {
+        checkThread();
+        Checks.positive(dt, "dt");
+        dynamics.stepSimulation((float) dt, 0);
+        for (PhysicsJoint j : joints.values()) {
+            j.update();
+        }
+    }
+
+    /**
+     * Sets the constraint solver's iterations per step.
+     *
+     * @param n 1..1000
+     */
+    public void setIterations(int n) {
+        Checks.inRange(n, 1, 1000, "iterations");
+        dynamics.getSolverInfo().numIterations = n;
+        iterations = n;
+    }
+
+    /**
+     * The constraint solver's iterations per step.
+     *
+     * @return the count
+     */
+    public int iterations() {
+        return iterations;
+    }
+
+    /**
+     * All bodies by name, in creation order.
+     *
+     * @return the bodies
+     */
+    public Map<String, PhysicsBody> bodies() {
+        return bodies;
+    }
+
+    /**
+     * A body by name.
+     *
+     * @param name the full name
+     * @return the body, if any
+     */
+    public Optional<PhysicsBody> body(String name) {
+        return Optional.ofNullable(bodies.get(name));
+    }
+
+    /**
+     * All joints by name, in creation order.
+     *
+     * @return the joints
+     */
+    public Map<String, PhysicsJoint> joints() {
+        return joints;
+    }
+
+    /**
+     * A joint by name.
+     *
+     * @param name the full name
+     * @return the joint, if any
+     */
+    public Optional<PhysicsJoint> joint(String name) {
+        return Optional.ofNullable(joints.get(name));
+    }
+
+    /**
+     * The contact points of the last step.
+     *
+     * @return every point of every manifold between two named bodies
+     */
+    public List<Contact> contacts() {
+        List<Contact> out = new ArrayList<>();
+        Vector3f a = new Vector3f();
+        Vector3f b = new Vector3f();
+        Vector3f n = new Vector3f();
+        int count = dispatcher.getNumManifolds();
+        for (int i = 0; i < count; i++) {
+            PersistentManifold m = dispatcher.getManifoldByIndexInternal(i);
+            PhysicsBody ba = owner(m.getBody0());
+            PhysicsBody bb = owner(m.getBody1());
+            if (ba == null || bb == null) {
+                continue;
+            }
+            for (int k = 0; k < m.getNumContacts(); k++) {
+                ManifoldPoint p = m.getContactPoint(k);
+                p.getPositionWorldOnA(a);
+                p.getPositionWorldOnB(b);
+                n.set(p.normalWorldOnB);
+                out.add(new Contact(ba.name(), bb.name(), Converter.toVec3(a),
+                        Converter.toVec3(b), Converter.toVec3(n), p.getDistance(),
+                        p.appliedImpulse));
+            }
+        }
+        return out;
+    }
+
+    /**
+     * The number of contact points of the last step, without building records.
+     *
+     * @return the count
+     */
+    public int contactCount() {
+        int total = 0;
+        int count = dispatcher.getNumManifolds();
+        for (int i = 0; i < count; i++) {
+            total += dispatcher.getManifoldByIndexInternal(i).getNumContacts();
+        }
+        return total;
+    }
+
+    /**
+     * Finds a dynamic body whose state is no longer finite or that left the region
+     * |x|, |y|, |z| &lt; bound.
+     *
+     * @param bound half the edge of the allowed region, cm
+     * @return the first such body
+     */
+    public Optional<PhysicsBody> findDiverged(double bound) {
+        Vector3f v = new Vector3f();
+        for (PhysicsBody b : bodies.values()) {
+            if (b.isStatic()) {
+                continue;
+            }
+            RigidBody rb = b.rigidBody();
+            rb.getCenterOfMassPosition(v);
+            boolean bad = !(Math.abs(v.x) < bound && Math.abs(v.y) < bound && Math.abs(v.z) < bound);
+            rb.getLinearVelocity(v);
+            bad |= !Float.isFinite(v.x) || !Float.isFinite(v.y) || !Float.isFinite(v.z);
+            rb.getAngularVelocity(v);
+            bad |= !Float.isFinite(v.x) || !Float.isFinite(v.y) || !Float.isFinite(v.z);
+            if (bad) {
+                return Optional.of(b);
+            }
+        }
+        return Optional.empty();
+    }
+
+    private PhysicsBody owner(Object collisionObject) {
+        Object user = ((com.bulletphysics.collision.dispatch.CollisionObject) collisionObject)
+                .getUserPointer();
+        return user instanceof PhysicsBody pb ? pb : null;
+    }
+
+    private void checkThread() {
+        Thread t = owner;
+        if (t == null) {
+            owner = Thread.currentThread();
+        } else if (t != Thread.currentThread()) {
+            throw new IllegalStateException("the physics world is owned by thread '"
+                    + t.getName() + "' but was stepped from '"
+                    + Thread.currentThread().getName() + "'; other threads send commands");
+        }
+    }
+
+    DiscreteDynamicsWorld dynamics() {
+        return dynamics;
+    }
+}

@@ -1,0 +1,197 @@
+package org.graspsim.sim;
+
+import java.util.ArrayList;
+import java.util.EnumMap;
+import java.util.List;
+import java.util.Map;
+import org.graspsim.core.Checks;
+import org.graspsim.core.math.Vec3;
+import org.graspsim.physics.PhysicsBody;
+import org.graspsim.physics.PhysicsWorld;
+import org.graspsim.world.AssembledWorld;
+
+/**
+ * The simulator core with its external time interface (thesis 4.2, 4.3).
+ *
+ * <p>{@link #step(double)} is given an amount of simulated time and runs as many whole internal
+ * steps of the configured timestep as fit, carrying the remainder to the next call. Each
+ * internal step runs, in order: physics, sensor update, the user hook, then controllers and
+ * motors for the next step. Real-time pacing belongs to whoever calls {@code step}.
+ *
+ * <p>After every step the state is checked: a body whose state is not finite, or that left the
+ * region |x|,|y|,|z| &lt; {@link #DIVERGENCE_BOUND} cm, stops the run with a
+ * {@link SimulationDivergedException} naming it and the time.
+ */
+public final class Simulator {
+    /** Half the edge of the region bodies must stay in, cm (10 km). */
+    public static final double DIVERGENCE_BOUND = 1e6;
+
+    private final AssembledWorld world;
+    private final PhysicsWorld physics;
+    private final Map<StepPhase, List<StepListener>> listeners = new EnumMap<>(StepPhase.class);
+    private double timestep;
+    private double time;
+    private long steps;
+    private double pending;
+
+    /**
+     * Creates a simulator at time 0 with the world's timestep and iterations.
+     *
+     * @param world the assembled world
+     * @param physics its physics world
+     */
+    public Simulator(AssembledWorld world, PhysicsWorld physics) {
+        this.world = world;
+        this.physics = physics;
+        this.timestep = Checks.positive(world.config().timestep(), "timestep");
+        physics.setIterations(world.config().iterations());
+        for (StepPhase p : StepPhase.values()) {
+            listeners.put(p, new ArrayList<>());
+        }
+    }
+
+    /**
+     * Adds a listener to a phase; listeners of one phase run in the order added.
+     *
+     * @param phase {@link StepPhase#SENSORS}, {@link StepPhase#USER_HOOK} or
+     *     {@link StepPhase#CONTROL}
+     * @param listener the listener
+     */
+    public void addListener(StepPhase phase, StepListener listener) {
+        if (phase == StepPhase.PHYSICS) {
+            throw new IllegalArgumentException("the physics phase belongs to the physics world;"
+                    + " add listeners to SENSORS, USER_HOOK or CONTROL");
+        }
+        listeners.get(phase).add(listener);
+    }
+
+    /**
+     * Advances simulated time by whole internal steps (thesis 4.3).
+     *
+     * @param seconds the time to advance, s (&ge; 0); a remainder shorter than one timestep is
+     *     carried over to the next call
+     * @return the number of internal steps run
+     */
+    public int step(double seconds) {
+        Checks.nonNegative(seconds, "seconds");
+        pending += seconds;
+        int n = 0;
+        // a tolerance of 1e-9 steps keeps 0.1 s = 50 steps at dt = 0.002 despite rounding
+        while (pending >= timestep * (1 - 1e-9)) {
+            singleStep();
+            pending -= timestep;
+            n++;
+        }
+        if (pending < 0) {
+            pending = 0;
+        }
+        return n;
+    }
+
+    /** Runs exactly one internal step. */
+    public void singleStep() {
+        physics.step(timestep);
+        steps++;
+        time += timestep;
+        checkDivergence();
+        run(StepPhase.SENSORS);
+        run(StepPhase.USER_HOOK);
+        run(StepPhase.CONTROL);
+    }
+
+    private void run(StepPhase phase) {
+        for (StepListener l : listeners.get(phase)) {
+            l.onStep(this, timestep);
+        }
+    }
+
+    private void checkDivergence() {
+        physics.findDiverged(DIVERGENCE_BOUND).ifPresent(this::diverged);
+    }
+
+    private void diverged(PhysicsBody b) {
+        Vec3 p = b.pose().position();
+        String detail = p.isFinite()
+                ? String.format(java.util.Locale.ROOT, "left the region |x|,|y|,|z| < %.0f cm"
+                        + " (centre of mass at %.1f %.1f %.1f cm) or has a non-finite velocity",
+                        DIVERGENCE_BOUND, p.x(), p.y(), p.z())
+                : "has a non-finite position (NaN or infinity)";
+        throw new SimulationDivergedException(b.name(), time, detail);
+    }
+
+    /**
+     * Changes the internal timestep; takes effect with the next step.
+     *
+     * @param seconds s, in (0, 0.1]
+     */
+    public void setTimestep(double seconds) {
+        Checks.positive(seconds, "timestep");
+        if (seconds > 0.1) {
+            throw new IllegalArgumentException("timestep must be <= 0.1 s, was " + seconds);
+        }
+        timestep = seconds;
+    }
+
+    /**
+     * Changes the solver iterations; takes effect with the next step.
+     *
+     * @param n 1..1000
+     */
+    public void setIterations(int n) {
+        physics.setIterations(n);
+    }
+
+    /**
+     * The internal timestep.
+     *
+     * @return s
+     */
+    public double timestep() {
+        return timestep;
+    }
+
+    /**
+     * The solver iterations per step.
+     *
+     * @return the count
+     */
+    public int iterations() {
+        return physics.iterations();
+    }
+
+    /**
+     * Simulated time: the sum of all internal steps taken.
+     *
+     * @return s
+     */
+    public double time() {
+        return time;
+    }
+
+    /**
+     * Internal steps taken.
+     *
+     * @return the count
+     */
+    public long steps() {
+        return steps;
+    }
+
+    /**
+     * The physics world (for the simulation thread only).
+     *
+     * @return the physics world
+     */
+    public PhysicsWorld physics() {
+        return physics;
+    }
+
+    /**
+     * The assembled world description.
+     *
+     * @return the world
+     */
+    public AssembledWorld world() {
+        return world;
+    }
+}

@@ -1,0 +1,53 @@
+package org.graspsim.world;
+
+import java.util.List;
+import java.util.Optional;
+
+/**
+ * A world with its prototypes and instances flattened into bodies, joints and devices, each with
+ * a full hierarchical name and a world pose (thesis 6.1.2, 6.1.4). Pure data, no physics yet.
+ *
+ * @param description the world as read
+ * @param bodies every rigid body, parents before children
+ * @param joints every joint, in creation order
+ * @param devices every sensor, actuator, controller and coupling, with resolved references
+ */
+public record AssembledWorld(
+        WorldDescription description, List<BodyPlan> bodies, List<JointPlan> joints,
+        List<DevicePlan> devices) {
+    /** Copies the lists. */
+    public AssembledWorld {
+        bodies = List.copyOf(bodies);
+        joints = List.copyOf(joints);
+        devices = List.copyOf(devices);
+    }
+
+    /**
+     * The simulation configuration.
+     *
+     * @return the world's configuration block
+     */
+    public SimulationConfig config() {
+        return description.config();
+    }
+
+    /**
+     * Finds a body by its full name.
+     *
+     * @param name e.g. {@code hand/ff/distal}
+     * @return the body, if it exists
+     */
+    public Optional<BodyPlan> body(String name) {
+        return bodies.stream().filter(b -> b.name().equals(name)).findFirst();
+    }
+
+    /**
+     * Finds a joint by its full name.
+     *
+     * @param name e.g. {@code hand/ff/J2}
+     * @return the joint, if it exists
+     */
+    public Optional<JointPlan> joint(String name) {
+        return joints.stream().filter(j -> j.name().equals(name)).findFirst();
+    }
+}

@@ -1,0 +1,31 @@
+package org.graspsim.world;
+
+import java.util.Map;
+import java.util.Optional;
+
+/**
+ * A device (sensor, actuator, controller, coupling) of one instance, with its references
+ * resolved to full names.
+ *
+ * @param name the full name: the instance path of the prototype that declares it + "/" + its
+ *     local name ({@code hand/ff/J2angle})
+ * @param spec the declaration
+ * @param owner the full instance path of the prototype that declares it
+ * @param body the owner's body, if the owner has one
+ * @param joints resolved joint references by attribute name (joint, connector, master, slave,
+ *     first, second) → full joint name
+ * @param devices resolved device references by attribute name (sensor, actuator) → full name
+ */
+public record DevicePlan(
+        String name,
+        DeviceSpec spec,
+        String owner,
+        Optional<String> body,
+        Map<String, String> joints,
+        Map<String, String> devices) {
+    /** Copies the maps. */
+    public DevicePlan {
+        joints = Map.copyOf(joints);
+        devices = Map.copyOf(devices);
+    }
+}

@@ -1,0 +1,33 @@
+package org.graspsim.world;
+
+import java.util.Optional;
+import org.graspsim.core.SourceLocation;
+import org.graspsim.core.math.Pose;
+import org.graspsim.core.math.Vec3;
+
+/**
+ * One joint to create between two bodies at a connector (thesis 6.1.4).
+ *
+ * @param name the full hierarchical name (scope of the connection + its local name)
+ * @param type the joint type
+ * @param parentBody the parent body's full name
+ * @param childBody the child body's full name
+ * @param frame the joint frame in the world at load time (cm): the parent connector's frame
+ * @param axis the joint axis in the world frame at load time (unit); positive angles turn the
+ *     child about it by the right-hand rule; sliders move the child along it
+ * @param limit limits (degrees for hinges, cm for sliders), if any
+ * @param parentConnector the parent's connector (as resolved through exports)
+ * @param childConnector the child's connector (as resolved through exports)
+ * @param where the {@code <connectTo>} that made it
+ */
+public record JointPlan(
+        String name,
+        JointType type,
+        String parentBody,
+        String childBody,
+        Pose frame,
+        Vec3 axis,
+        Optional<Limit> limit,
+        String parentConnector,
+        String childConnector,
+        SourceLocation where) {}

@@ -1,0 +1,618 @@
+package org.graspsim.world;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import org.graspsim.core.InputFileException;
+import org.graspsim.core.Problem;
+import org.graspsim.core.SourceLocation;
+import org.graspsim.core.math.Pose;
+import org.graspsim.core.math.Vec3;
+
+/**
+ * Flattens a world description into bodies, joints and devices with world poses (thesis 6.1.2,
+ * 6.1.4).
+ *
+ * <p>Every instance is placed relative to its parent's frame: by its own position and rotation,
+ * or, when it is connected through its base connector, so that its base connector frame
+ * coincides with the parent's connector frame. Composite prototypes are expanded recursively;
+ * names become paths ({@code hand/ff/distal}). All errors are collected and reported together.
+ */
+public final class WorldAssembler {
+    /** Position tolerance for connector frames that must coincide, cm. */
+    static final double FRAME_TOLERANCE = 1e-3;
+    private static final int MAX_DEPTH = 64;
+    private static final Set<String> SENSOR_TYPES =
+            Set.of("jointangle", "jointvelocity", "sliderposition", "tactile", "tactilearray");
+    private static final Set<String> ACTUATOR_TYPES = Set.of("dynamicmotor", "kinematicmotor");
+    private static final Set<String> CONTROLLER_TYPES = Set.of("pid");
+    private static final Set<String> COUPLING_TYPES = Set.of("ratio", "sum");
+    private static final List<String> JOINT_REFS =
+            List.of("joint", "master", "slave", "first", "second");
+
+    private final WorldDescription world;
+    private final List<Problem> problems = new ArrayList<>();
+    private final List<Node> allNodes = new ArrayList<>();
+    private final List<MutableJoint> joints = new ArrayList<>();
+    private final Map<String, MutableJoint> jointsByName = new HashMap<>();
+    private final Map<String, SourceLocation> usedConnectors = new HashMap<>();
+    private final Map<ConnectionSpec, Resolved> placedOn = new java.util.IdentityHashMap<>();
+
+    private WorldAssembler(WorldDescription world) {
+        this.world = world;
+    }
+
+    /**
+     * Assembles a world.
+     *
+     * @param world the description, as read
+     * @return the flattened world
+     * @throws InputFileException with every problem found, if any
+     */
+    public static AssembledWorld assemble(WorldDescription world) {
+        return new WorldAssembler(world).run();
+    }
+
+    private AssembledWorld run() {
+        Node root = new Node("", null, Pose.IDENTITY, null, 0);
+        placeScope(root, world.instances());
+        List<DevicePlan> devices = new ArrayList<>();
+        for (Node n : allNodes) {
+            devices.addAll(resolveDevices(n));
+        }
+        if (!problems.isEmpty()) {
+            throw new InputFileException(problems);
+        }
+        List<BodyPlan> bodies = new ArrayList<>();
+        for (Node n : allNodes) {
+            if (n.hasBody()) {
+                bodies.add(new BodyPlan(n.path, n.proto, n.pose, n.isStatic(), n.spec.where()));
+            }
+        }
+        List<JointPlan> jointPlans = joints.stream().map(MutableJoint::toPlan).toList();
+        return new AssembledWorld(world, bodies, jointPlans, devices);
+    }
+
+    // ---- placement -------------------------------------------------------------------------
+
+    /** Places the instances of one scope (the world, or one composite) and joins them. */
+    private void placeScope(Node owner, List<InstanceSpec> specs) {
+        Map<String, InstanceSpec> byName = new LinkedHashMap<>();
+        specs.forEach(s -> owner.scopeNames.add(s.name()));
+        for (InstanceSpec s : specs) {
+            if (byName.putIfAbsent(s.name(), s) != null) {
+                error(s.where(), "duplicate instance name '" + s.name() + "' in "
+                        + scopeName(owner) + "; instance names must be unique in their scope");
+            }
+        }
+        List<InstanceSpec> pending = new ArrayList<>(byName.values());
+        boolean progress = true;
+        while (!pending.isEmpty() && progress) {
+            progress = false;
+            for (var it = pending.iterator(); it.hasNext(); ) {
+                InstanceSpec s = it.next();
+                Optional<ConnectionSpec> base = baseConnection(s);
+                String dep = base.flatMap(ConnectionSpec::target).orElse(null);
+                if (dep != null && byName.containsKey(dep) && !owner.children.containsKey(dep)) {
+                    continue; // its parent is not placed yet
+                }
+                it.remove();
+                progress = true;
+                place(owner, s, base);
+            }
+        }
+        for (InstanceSpec s : pending) {
+            error(s.where(), "instance '" + s.name() + "' is part of a cycle of base connections"
+                    + " (each is placed on the next); break the cycle with a <position>");
+        }
+        for (InstanceSpec s : byName.values()) {
+            Node child = owner.children.get(s.name());
+            if (child != null) {
+                for (ConnectionSpec c : s.connections()) {
+                    connect(owner, child, c);
+                }
+            }
+        }
+    }
+
+    private Optional<ConnectionSpec> baseConnection(InstanceSpec s) {
+        List<ConnectionSpec> base =
+                s.connections().stream().filter(c -> c.childConnector().isEmpty()).toList();
+        if (base.size() > 1) {
+            error(base.get(1).where(), "instance '" + s.name() + "' is connected through its"
+                    + " base connector more than once; name a childconnector for the others");
+        }
+        return base.stream().findFirst();
+    }
+
+    private void place(Node owner, InstanceSpec s, Optional<ConnectionSpec> base) {
+        Prototype proto = world.prototypes().get(s.prototype());
+        if (proto == null) {
+            error(s.where(), "unknown prototype '" + s.prototype() + "'");
+            return;
+        }
+        if (owner.depth + 1 > MAX_DEPTH) {
+            error(s.where(), "prototypes nested deeper than " + MAX_DEPTH
+                    + " levels (a cycle of prototypes?)");
+            return;
+        }
+        Pose local = new Pose(s.position().orElse(Vec3.ZERO),
+                s.rotation().orElse(org.graspsim.core.math.Quat.IDENTITY));
+        Node node = build(owner, s, proto, owner.pose.times(local));
+        if (base.isPresent()) {
+            placeOnBase(owner, node, base.get());
+        }
+        owner.children.put(s.name(), node);
+    }
+
+    private Node build(Node owner, InstanceSpec s, Prototype proto, Pose pose) {
+        String path = owner.path.isEmpty() ? s.name() : owner.path + "/" + s.name();
+        Node node = new Node(path, proto, pose, s, owner.depth + 1);
+        allNodes.add(node);
+        placeScope(node, proto.instances());
+        return node;
+    }
+
+    /** Moves a freshly built subtree so that its base connector meets the parent's connector. */
+    private void placeOnBase(Node owner, Node child, ConnectionSpec c) {
+        Optional<Node> parent = connectionParent(owner, c);
+        if (parent.isEmpty()) {
+            return;
+        }
+        Optional<Resolved> parentConn = parentConnector(parent.get(), c);
+        Optional<Resolved> childConn = resolve(child, baseName(child), c.where());
+        if (parentConn.isEmpty() || childConn.isEmpty()) {
+            return;
+        }
+        // child pose P such that P * (child connector frame relative to the child) = parent frame
+        placedOn.put(c, parentConn.get());
+        Pose childRelative = child.pose.inverse().times(childConn.get().frame);
+        Pose target = parentConn.get().frame.times(childRelative.inverse());
+        child.rebase(target.times(child.pose.inverse()));
+    }
+
+    private String baseName(Node child) {
+        return child.proto.baseConnector().map(ConnectorSpec::name).orElse(ConnectorSpec.BASE_NAME);
+    }
+
+    private Optional<Node> connectionParent(Node owner, ConnectionSpec c) {
+        if (c.target().isEmpty()) {
+            if (owner.proto == null) {
+                error(c.where(), "<connectTo> at the top level needs the name of an instance");
+                return Optional.empty();
+            }
+            if (!owner.hasBody()) {
+                error(c.where(), "<connectTo/> without a name means the enclosing prototype '"
+                        + owner.proto.name() + "' itself, but it has no geometry;"
+                        + " name one of its instances");
+                return Optional.empty();
+            }
+            return Optional.of(owner);
+        }
+        Node parent = owner.children.get(c.target().get());
+        if (parent == null) {
+            error(c.where(), "<connectTo> names '" + c.target().get() + "', which is not an"
+                    + " instance in " + scopeName(owner) + " (known: "
+                    + String.join(", ", owner.scopeNames) + ")");
+            return Optional.empty();
+        }
+        return Optional.of(parent);
+    }
+
+    // ---- connectors and joints ---------------------------------------------------------------
+
+    /** A connector resolved through exports to the body that declares its frame. */
+    private record Resolved(ConnectorSpec decl, Node node, Pose frame, Vec3 axis) {
+        String key() {
+            return node.path + "#" + decl.name();
+        }
+    }
+
+    private Optional<Resolved> resolve(Node node, String name, SourceLocation where) {
+        for (int hops = 0; hops < MAX_DEPTH; hops++) {
+            Optional<ConnectorSpec> decl = node.proto.connector(name);
+            if (decl.isEmpty()) {
+                error(where, "instance '" + node.path + "' (prototype '" + node.proto.name()
+                        + "') has no connector '" + name + "'; it has: " + connectorNames(node));
+                return Optional.empty();
+            }
+            ConnectorSpec d = decl.get();
+            if (!d.isExport()) {
+                if (!node.hasBody()) {
+                    error(d.where(), "connector '" + d.name() + "' of prototype '"
+                            + node.proto.name() + "' has no body to sit on (the prototype has no"
+                            + " geometry); export a nested instance's connector with instance=");
+                    return Optional.empty();
+                }
+                Pose frame = node.pose.times(d.pose());
+                return Optional.of(new Resolved(d, node, frame, frame.transformVector(d.axis())));
+            }
+            Node inner = node.children.get(d.instance().get());
+            if (inner == null) {
+                error(d.where(), "connector '" + d.name() + "' exports instance '"
+                        + d.instance().get() + "', which prototype '" + node.proto.name()
+                        + "' does not have");
+                return Optional.empty();
+            }
+            name = d.target().orElse(d.base() ? baseName(inner) : d.name());
+            node = inner;
+        }
+        error(where, "connector exports nested deeper than " + MAX_DEPTH + " levels");
+        return Optional.empty();
+    }
+
+    private String connectorNames(Node node) {
+        List<String> names = new ArrayList<>();
+        node.proto.connectors().forEach(c -> names.add(c.name()));
+        node.proto.baseConnector().ifPresent(c -> names.add(c.name() + " (base)"));
+        return names.isEmpty() ? "none" : String.join(", ", names);
+    }
+
+    /** The parent's connector named by a connection, or its only free one. */
+    private Optional<Resolved> parentConnector(Node parent, ConnectionSpec c) {
+        if (c.connector().isPresent()) {
+            return resolve(parent, c.connector().get(), c.where());
+        }
+        List<Resolved> free = new ArrayList<>();
+        for (ConnectorSpec d : parent.proto.connectors()) {
+            List<Problem> saved = new ArrayList<>(problems);
+            Optional<Resolved> r = resolve(parent, d.name(), c.where());
+            problems.clear();
+            problems.addAll(saved);
+            r.filter(x -> !usedConnectors.containsKey(x.key())).ifPresent(free::add);
+        }
+        if (free.size() == 1) {
+            return Optional.of(free.get(0));
+        }
+        error(c.where(), free.isEmpty()
+                    ? "instance '" + parent.path + "' has no free connector to connect to"
+                            + " (its connectors: " + connectorNames(parent) + ")"
+                    : "instance '" + parent.path + "' has " + free.size() + " free connectors ("
+                            + String.join(", ", free.stream().map(r -> r.decl.name()).toList())
+                            + "); say which with connector=\"...\"");
+        return Optional.empty();
+    }
+
+    private void connect(Node owner, Node child, ConnectionSpec c) {
+        boolean base = c.childConnector().isEmpty();
+        if (base && !placedOn.containsKey(c)) {
+            return; // placement failed and said why
+        }
+        Optional<Node> parent = connectionParent(owner, c);
+        if (parent.isEmpty()) {
+            return;
+        }
+        if (parent.get() == child) {
+            error(c.where(), "instance '" + child.path + "' cannot connect to itself");
+            return;
+        }
+        // a base connection keeps the connector it was placed on; placement reported failures
+        Optional<Resolved> pc = base ? Optional.ofNullable(placedOn.get(c))
+                : parentConnector(parent.get(), c);
+        if (pc.isEmpty()) {
+            return;
+        }
+        Optional<Resolved> cc = resolve(child, c.childConnector().orElse(baseName(child)),
+                c.where());
+        if (cc.isEmpty()) {
+            return;
+        }
+        makeJoint(owner, child, c, pc.get(), cc.get(), base);
+    }
+
+    private void makeJoint(Node owner, Node child, ConnectionSpec c, Resolved pc, Resolved cc,
+            boolean base) {
+        boolean ok = markUsed(pc, c.where()) & markUsed(cc, c.where());
+        if (!ok) {
+            return;
+        }
+        ConnectorSpec p = pc.decl;
+        ConnectorSpec ch = cc.decl;
+        if (p.type() != ch.type()) {
+            error(c.where(), "connector types differ: '" + p.name() + "' of '" + pc.node.path
+                    + "' is " + p.type().xmlName() + " but '" + ch.name() + "' of '"
+                    + cc.node.path + "' is " + ch.type().xmlName()
+                    + "; both sides of a joint must have the same type");
+            return;
+        }
+        if (p.limit().isPresent() && ch.limit().isPresent()
+                && !p.limit().get().equals(ch.limit().get())) {
+            error(c.where(), "both connectors give limits and they differ ("
+                    + p.limit().get() + " vs " + ch.limit().get() + "); give them on one side");
+            return;
+        }
+        Vec3 axis = chooseAxis(c, pc, cc);
+        if (axis == null) {
+            return;
+        }
+        if (!base && pc.frame.position().distance(cc.frame.position()) > FRAME_TOLERANCE) {
+            error(c.where(), String.format(java.util.Locale.ROOT, "connector frames of '%s' (%s)"
+                    + " and '%s' (%s) are %.4f cm apart; a connection through a connector other"
+                    + " than the base connector needs both frames at the same place",
+                    pc.decl.name(), pc.node.path, cc.decl.name(), cc.node.path,
+                    pc.frame.position().distance(cc.frame.position())));
+            return;
+        }
+        String local = c.jointName().orElse(
+                base ? child.spec.name() : child.spec.name() + "." + ch.name());
+        String name = owner.path.isEmpty() ? local : owner.path + "/" + local;
+        if (jointsByName.containsKey(name)) {
+            error(c.where(), "duplicate joint name '" + name + "' (first made at "
+                    + jointsByName.get(name).where + "); give this one another name=\"...\"");
+            return;
+        }
+        MutableJoint j = new MutableJoint(name, p.type(), pc.node.path, cc.node.path, pc.frame,
+                axis, p.limit().or(ch::limit), pc.decl.name(), cc.decl.name(), c.where());
+        joints.add(j);
+        jointsByName.put(name, j);
+        pc.node.jointAtConnector.put(pc.decl.name(), name);
+        cc.node.jointAtConnector.put(cc.decl.name(), name);
+        pc.node.ownedJoints.add(j);
+        if (!pc.node.path.equals(cc.node.path)) {
+            cc.node.ownedJoints.add(j);
+        }
+    }
+
+    private Vec3 chooseAxis(ConnectionSpec c, Resolved pc, Resolved cc) {
+        boolean parentGiven = !pc.decl.axis().equals(Vec3.Z);
+        boolean childGiven = !cc.decl.axis().equals(Vec3.Z);
+        if (parentGiven || !childGiven) {
+            if (parentGiven && childGiven && pc.axis.distance(cc.axis) > 1e-6) {
+                error(c.where(), "the joint axes of '" + pc.decl.name() + "' and '"
+                        + cc.decl.name() + "' differ in the world (" + fmt(pc.axis) + " vs "
+                        + fmt(cc.axis) + "); give the <axis> on one side only");
+                return null;
+            }
+            return pc.axis.normalized();
+        }
+        return cc.axis.normalized();
+    }
+
+    private boolean markUsed(Resolved r, SourceLocation where) {
+        SourceLocation first = usedConnectors.putIfAbsent(r.key(), where);
+        if (first != null) {
+            error(where, "connector '" + r.decl.name() + "' of '" + r.node.path
+                    + "' is already used by the connection at " + first
+                    + "; a connector takes one joint");
+            return false;
+        }
+        return true;
+    }
+
+    // ---- devices -----------------------------------------------------------------------------
+
+    private List<DevicePlan> resolveDevices(Node n) {
+        List<DeviceSpec> specs = new ArrayList<>();
+        specs.addAll(n.proto.sensors());
+        specs.addAll(n.proto.actuators());
+        specs.addAll(n.proto.controllers());
+        specs.addAll(n.proto.couplings());
+        Map<String, DeviceSpec> byName = new HashMap<>();
+        for (DeviceSpec d : specs) {
+            if (byName.putIfAbsent(d.name(), d) != null) {
+                error(d.where(), "duplicate device name '" + d.name() + "' in prototype '"
+                        + n.proto.name() + "'");
+            }
+        }
+        List<DevicePlan> out = new ArrayList<>();
+        for (DeviceSpec d : specs) {
+            resolveDevice(n, d, byName).ifPresent(out::add);
+        }
+        return out;
+    }
+
+    private Optional<DevicePlan> resolveDevice(Node n, DeviceSpec d, Map<String, DeviceSpec> peers) {
+        int before = problems.size();
+        checkType(d);
+        Map<String, String> jointRefs = new LinkedHashMap<>();
+        for (String ref : JOINT_REFS) {
+            String local = d.refs().get(ref);
+            if (local != null) {
+                String full = n.path + "/" + local;
+                if (!jointsByName.containsKey(full)) {
+                    error(d.where(), d.kind().name().toLowerCase(java.util.Locale.ROOT) + " '"
+                            + d.name() + "' refers to joint '" + local + "', but prototype '"
+                            + n.proto.name() + "' makes no such joint (it makes: "
+                            + jointsIn(n) + ")");
+                } else {
+                    jointRefs.put(ref, full);
+                }
+            }
+        }
+        String connector = d.refs().get("connector");
+        if (connector != null) {
+            resolveConnectorJoint(n, d, connector).ifPresent(j -> jointRefs.put("connector", j));
+        }
+        Map<String, String> deviceRefs = new LinkedHashMap<>();
+        for (String ref : List.of("sensor", "actuator")) {
+            String local = d.refs().get(ref);
+            if (local == null) {
+                continue;
+            }
+            DeviceSpec peer = peers.get(local);
+            DeviceSpec.Kind want = ref.equals("sensor") ? DeviceSpec.Kind.SENSOR
+                    : DeviceSpec.Kind.ACTUATOR;
+            if (peer == null || (peer.kind() != want
+                    && !(want == DeviceSpec.Kind.SENSOR
+                            && peer.kind() == DeviceSpec.Kind.CONTROLLER))) {
+                error(d.where(), "'" + d.name() + "' refers to " + ref + " '" + local
+                        + "', which prototype '" + n.proto.name() + "' does not declare");
+            } else {
+                deviceRefs.put(ref, n.path + "/" + local);
+            }
+        }
+        checkJointKinds(d, jointRefs);
+        if ((d.type().equals("tactile") || d.type().equals("tactilearray")) && !n.hasBody()) {
+            error(d.where(), "tactile sensor '" + d.name() + "' needs a body, but prototype '"
+                    + n.proto.name() + "' has no geometry");
+        }
+        if (problems.size() > before) {
+            return Optional.empty();
+        }
+        return Optional.of(new DevicePlan(n.path + "/" + d.name(), d, n.path,
+                n.hasBody() ? Optional.of(n.path) : Optional.empty(), jointRefs, deviceRefs));
+    }
+
+    private Optional<String> resolveConnectorJoint(Node n, DeviceSpec d, String connector) {
+        if (n.proto.connector(connector).isEmpty()) {
+            error(d.where(), "'" + d.name() + "' refers to connector '" + connector
+                    + "', which prototype '" + n.proto.name() + "' does not have (it has: "
+                    + connectorNames(n) + ")");
+            return Optional.empty();
+        }
+        List<Problem> saved = new ArrayList<>(problems);
+        Optional<Resolved> r = resolve(n, connector, d.where());
+        problems.clear();
+        problems.addAll(saved);
+        String joint = r.map(x -> x.node.jointAtConnector.get(x.decl.name())).orElse(null);
+        if (joint == null) {
+            error(d.where(), "'" + d.name() + "' refers to connector '" + connector + "' of '"
+                    + n.path + "', but nothing is connected there, so there is no joint");
+            return Optional.empty();
+        }
+        return Optional.of(joint);
+    }
+
+    private void checkType(DeviceSpec d) {
+        Set<String> valid = switch (d.kind()) {
+            case SENSOR -> SENSOR_TYPES;
+            case ACTUATOR -> ACTUATOR_TYPES;
+            case CONTROLLER -> CONTROLLER_TYPES;
+            case COUPLING -> COUPLING_TYPES;
+        };
+        if (!valid.contains(d.type())) {
+            error(d.where(), "unknown " + d.kind().name().toLowerCase(java.util.Locale.ROOT)
+                    + " type '" + d.type() + "'; valid: " + String.join(", ", sorted(valid)));
+        }
+    }
+
+    private void checkJointKinds(DeviceSpec d, Map<String, String> jointRefs) {
+        for (Map.Entry<String, String> e : jointRefs.entrySet()) {
+            JointType t = jointsByName.get(e.getValue()).type;
+            boolean ok = switch (d.type()) {
+                case "jointangle", "jointvelocity", "dynamicmotor", "ratio", "sum" ->
+                        t == JointType.HINGE;
+                case "sliderposition" -> t == JointType.SLIDER;
+                case "kinematicmotor" -> t == JointType.HINGE || t == JointType.SLIDER;
+                default -> true;
+            };
+            if (!ok) {
+                error(d.where(), "'" + d.name() + "' (" + d.type() + ") cannot act on joint '"
+                        + e.getValue() + "', which is a " + t.xmlName() + " joint");
+            }
+        }
+    }
+
+    private String jointsIn(Node n) {
+        String prefix = n.path + "/";
+        List<String> names = jointsByName.keySet().stream()
+                .filter(k -> k.startsWith(prefix) && k.indexOf('/', prefix.length()) < 0)
+                .map(k -> k.substring(prefix.length())).sorted().toList();
+        return names.isEmpty() ? "none" : String.join(", ", names);
+    }
+
+    private static List<String> sorted(Set<String> s) {
+        return s.stream().sorted().toList();
+    }
+
+    private static String fmt(Vec3 v) {
+        return String.format(java.util.Locale.ROOT, "(%.4f, %.4f, %.4f)", v.x(), v.y(), v.z());
+    }
+
+    private String scopeName(Node owner) {
+        return owner.proto == null ? "the world" : "prototype '" + owner.proto.name() + "'";
+    }
+
+    private void error(SourceLocation where, String message) {
+        problems.add(new Problem(where, message));
+    }
+
+    // ---- mutable intermediate tree -------------------------------------------------------------
+
+    /** A placed instance during assembly. */
+    private static final class Node {
+        final String path;
+        final Prototype proto;
+        final InstanceSpec spec;
+        final int depth;
+        Pose pose;
+        final Map<String, Node> children = new LinkedHashMap<>();
+        final Set<String> scopeNames = new LinkedHashSet<>();
+        final Map<String, String> jointAtConnector = new HashMap<>();
+        final Set<MutableJoint> ownedJoints = new LinkedHashSet<>();
+
+        Node(String path, Prototype proto, Pose pose, InstanceSpec spec, int depth) {
+            this.path = path;
+            this.proto = proto;
+            this.pose = pose;
+            this.spec = spec;
+            this.depth = depth;
+        }
+
+        boolean hasBody() {
+            return proto != null && proto.hasBody();
+        }
+
+        boolean isStatic() {
+            return spec.isStatic().orElse(proto.isStatic());
+        }
+
+        /** Left-multiplies every pose in this subtree by {@code delta}. */
+        void rebase(Pose delta) {
+            Set<MutableJoint> moved = new LinkedHashSet<>();
+            rebase(delta, moved);
+        }
+
+        private void rebase(Pose delta, Set<MutableJoint> moved) {
+            pose = delta.times(pose);
+            for (MutableJoint j : ownedJoints) {
+                if (moved.add(j)) {
+                    j.frame = delta.times(j.frame);
+                    j.axis = delta.transformVector(j.axis);
+                }
+            }
+            for (Node c : children.values()) {
+                c.rebase(delta, moved);
+            }
+        }
+    }
+
+    /** A joint during assembly (its frame moves when its subtree is placed). */
+    private static final class MutableJoint {
+        final String name;
+        final JointType type;
+        final String parentBody;
+        final String childBody;
+        Pose frame;
+        Vec3 axis;
+        final Optional<Limit> limit;
+        final String parentConnector;
+        final String childConnector;
+        final SourceLocation where;
+
+        MutableJoint(String name, JointType type, String parentBody, String childBody,
+                Pose frame, Vec3 axis, Optional<Limit> limit, String parentConnector,
+                String childConnector, SourceLocation where) {
+            this.name = name;
+            this.type = type;
+            this.parentBody = parentBody;
+            this.childBody = childBody;
+            this.frame = frame;
+            this.axis = axis;
+            this.limit = limit;
+            this.parentConnector = parentConnector;
+            this.childConnector = childConnector;
+            this.where = where;
+        }
+
+        JointPlan toPlan() {
+            return new JointPlan(name, type, parentBody, childBody, frame, axis, limit,
+                    parentConnector, childConnector, where);
+        }
+    }
+}
