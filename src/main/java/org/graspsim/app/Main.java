@@ -1,15 +1,79 @@
 package org.graspsim.app;
 
-/** Entry point. */
-public final class Main {
-    private Main() {}
+import java.io.PrintWriter;
+import org.graspsim.core.GraspsimException;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/**
+ * The {@code graspsim} command line. Exit codes: 0 success, 2 bad input (a bad world file or
+ * argument; the errors go to stderr as {@code file:line:column: message}), 1 internal error.
+ */
+@Command(name = "graspsim", mixinStandardHelpOptions = true,
+        versionProvider = Main.Version.class,
+        description = "Physics-based simulator for grasping with multi-finger robot hands.",
+        subcommands = {CheckCommand.class, RunCommand.class, CommandLine.HelpCommand.class})
+public final class Main implements Runnable {
+    /** Exit code for success. */
+    public static final int OK = 0;
+    /** Exit code for an internal error. */
+    public static final int INTERNAL_ERROR = 1;
+    /** Exit code for bad input. */
+    public static final int BAD_INPUT = 2;
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        throw new CommandLine.ParameterException(spec.commandLine(),
+                "missing command: try 'graspsim run worlds/default.xml --duration 2' or"
+                        + " 'graspsim --help'");
+    }
 
     /**
-     * Runs the command line.
+     * Runs the command line and exits with its code.
      *
      * @param args the arguments
      */
     public static void main(String[] args) {
-        System.out.println("graspsim");
+        System.exit(execute(args, new PrintWriter(System.out, true),
+                new PrintWriter(System.err, true)));
+    }
+
+    /**
+     * Runs the command line without exiting (for tests).
+     *
+     * @param args the arguments
+     * @param out standard output
+     * @param err standard error
+     * @return the exit code
+     */
+    public static int execute(String[] args, PrintWriter out, PrintWriter err) {
+        CommandLine cl = new CommandLine(new Main());
+        cl.setOut(out);
+        cl.setErr(err);
+        cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
+            if (ex instanceof GraspsimException g && g.isUserError()) {
+                commandLine.getErr().println(g.getMessage());
+                return BAD_INPUT;
+            }
+            commandLine.getErr().println("internal error: " + ex);
+            ex.printStackTrace(commandLine.getErr());
+            return INTERNAL_ERROR;
+        });
+        int code = cl.execute(args);
+        out.flush();
+        err.flush();
+        return code;
+    }
+
+    /** The version from the jar manifest, or "development". */
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            String v = Main.class.getPackage().getImplementationVersion();
+            return new String[] {"graspsim " + (v == null ? "(development build)" : v)};
+        }
     }
 }

@@ -1,0 +1,92 @@
+package org.graspsim.app;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.graspsim.core.math.Vec3;
+import org.graspsim.physics.PhysicsBody;
+import org.graspsim.physics.PhysicsBuilder;
+import org.graspsim.physics.PhysicsJoint;
+import org.graspsim.physics.PhysicsWorld;
+import org.graspsim.record.StateReport;
+import org.graspsim.sim.Simulator;
+import org.graspsim.world.AssembledWorld;
+import org.graspsim.world.ConnectorSpec;
+import org.graspsim.world.JointPlan;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code graspsim check WORLD.xml}: validate and build a world without running it. */
+@Command(name = "check", mixinStandardHelpOptions = true,
+        description = {"Validates a world file and builds it without running it, then prints"
+                + " what was built: bodies (mass, centre of mass), joints, connectors.",
+            "Exit code 0 when the world is valid, 2 with every error as file:line:column."})
+final class CheckCommand implements Callable<Integer> {
+    @Parameters(index = "0", paramLabel = "WORLD.xml", description = "the world file")
+    private Path world;
+
+    @Option(names = "--report", paramLabel = "FILE",
+            description = "also write the XML report of the initial state")
+    private Path report;
+
+    @Spec
+    private picocli.CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        long start = System.nanoTime();
+        AssembledWorld w = WorldArgument.load(world);
+        PhysicsWorld physics = PhysicsBuilder.build(w);
+        double seconds = (System.nanoTime() - start) / 1e9;
+        PrintWriter out = spec.commandLine().getOut();
+        print(out, w, physics);
+        out.printf(Locale.ROOT, "world %s is valid: %d bodies, %d joints, %d devices"
+                + " (loaded and built in %.3f s)%n", world, physics.bodies().size(),
+                physics.joints().size(), w.devices().size(), seconds);
+        if (report != null) {
+            StateReport.write(new Simulator(w, physics), world.toString(), report);
+            out.println("report written to " + report);
+        }
+        return Main.OK;
+    }
+
+    static void print(PrintWriter out, AssembledWorld w, PhysicsWorld physics) {
+        out.println("bodies (mass g; centre of mass in the world, cm):");
+        for (PhysicsBody b : physics.bodies().values()) {
+            Vec3 c = b.pose().position();
+            out.printf(Locale.ROOT, "  %-28s %-14s %9s  (%.2f, %.2f, %.2f)%s%n", b.name(),
+                    b.plan().prototype().name(),
+                    b.isStatic() ? "static" : String.format(Locale.ROOT, "%.1f g",
+                            b.massProperties().mass()),
+                    c.x(), c.y(), c.z(), connectors(w, b));
+        }
+        if (!physics.joints().isEmpty()) {
+            out.println("joints (limits in degrees or cm):");
+        }
+        for (PhysicsJoint j : physics.joints().values()) {
+            JointPlan p = j.plan();
+            Vec3 a = p.axis();
+            out.printf(Locale.ROOT, "  %-28s %-6s %s -> %s, axis (%.3f, %.3f, %.3f)%s%n",
+                    j.name(), p.type().xmlName(), p.parentBody(), p.childBody(), a.x(), a.y(),
+                    a.z(), p.limit().map(l -> String.format(Locale.ROOT, ", limits %.1f .. %.1f",
+                            l.lower(), l.upper())).orElse(""));
+        }
+    }
+
+    private static String connectors(AssembledWorld w, PhysicsBody b) {
+        StringBuilder s = new StringBuilder();
+        for (ConnectorSpec c : b.plan().prototype().connectors()) {
+            if (c.isExport()) {
+                continue;
+            }
+            boolean used = w.joints().stream().anyMatch(j -> j.parentBody().equals(b.name())
+                    && j.parentConnector().equals(c.name()));
+            s.append(s.length() == 0 ? "  connectors: " : ", ").append(c.name())
+                    .append(used ? "" : " (free)");
+        }
+        return s.toString();
+    }
+}

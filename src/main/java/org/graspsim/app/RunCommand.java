@@ -1,0 +1,83 @@
+package org.graspsim.app;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.graspsim.physics.PhysicsBuilder;
+import org.graspsim.record.StateReport;
+import org.graspsim.sim.Simulator;
+import org.graspsim.world.AssembledWorld;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code graspsim run WORLD.xml --duration S}: simulate headless as fast as possible. */
+@Command(name = "run", mixinStandardHelpOptions = true,
+        description = {"Runs a world headless, as fast as possible, and prints a summary:"
+                + " simulated time, steps, steps per second, contacts."})
+final class RunCommand implements Callable<Integer> {
+    @Parameters(index = "0", paramLabel = "WORLD.xml", description = "the world file")
+    private Path world;
+
+    @Option(names = "--duration", required = true, paramLabel = "S",
+            description = "simulated time to run, s")
+    private double duration;
+
+    @Option(names = "--timestep", paramLabel = "S",
+            description = "internal timestep, s (default: the world's, usually 0.002)")
+    private Double timestep;
+
+    @Option(names = "--iterations", paramLabel = "N",
+            description = "constraint solver iterations per step (default: the world's, usually 80)")
+    private Integer iterations;
+
+    @Option(names = "--report", paramLabel = "FILE",
+            description = "write the XML report of the final state")
+    private Path report;
+
+    @Spec
+    private picocli.CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        if (!(duration >= 0) || Double.isInfinite(duration)) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
+                    "--duration must be a finite number of seconds >= 0, was " + duration);
+        }
+        if (timestep != null && !(timestep > 0 && timestep <= 0.1)) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
+                    "--timestep must be in (0, 0.1] s, was " + timestep);
+        }
+        if (iterations != null && (iterations < 1 || iterations > 1000)) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
+                    "--iterations must be in 1..1000, was " + iterations);
+        }
+        AssembledWorld w = WorldArgument.load(world);
+        Simulator sim = new Simulator(w, PhysicsBuilder.build(w));
+        if (timestep != null) {
+            sim.setTimestep(timestep);
+        }
+        if (iterations != null) {
+            sim.setIterations(iterations);
+        }
+        long start = System.nanoTime();
+        sim.step(duration);
+        double wall = (System.nanoTime() - start) / 1e9;
+        PrintWriter out = spec.commandLine().getOut();
+        out.printf(Locale.ROOT, "world %s: %d bodies, %d joints%n", world,
+                sim.physics().bodies().size(), sim.physics().joints().size());
+        out.printf(Locale.ROOT, "simulated %.4f s in %d steps of %.5f s, %d solver iterations%n",
+                sim.time(), sim.steps(), sim.timestep(), sim.iterations());
+        out.printf(Locale.ROOT, "wall time %.3f s: %.0f steps per second, %.2f x real time%n",
+                wall, wall > 0 ? sim.steps() / wall : 0, wall > 0 ? sim.time() / wall : 0);
+        out.printf(Locale.ROOT, "contacts at the end: %d points%n",
+                sim.physics().contactCount());
+        if (report != null) {
+            StateReport.write(sim, world.toString(), report);
+            out.println("report written to " + report);
+        }
+        return Main.OK;
+    }
+}

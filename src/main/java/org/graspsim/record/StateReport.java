@@ -1,0 +1,161 @@
+package org.graspsim.record;
+
+import java.io.IOException;
+import java.io.OutputStream;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import javax.xml.stream.XMLOutputFactory;
+import javax.xml.stream.XMLStreamException;
+import javax.xml.stream.XMLStreamWriter;
+import org.graspsim.core.math.Pose;
+import org.graspsim.core.math.Quat;
+import org.graspsim.core.math.Vec3;
+import org.graspsim.physics.MassProperties;
+import org.graspsim.physics.PhysicsBody;
+import org.graspsim.physics.PhysicsJoint;
+import org.graspsim.sim.Simulator;
+import org.graspsim.world.JointType;
+
+/**
+ * Writes the machine-readable XML report of a simulator's current state ({@code --report}).
+ *
+ * <pre>{@code
+ * <report world="worlds/default.xml" time="2.0" steps="1000" timestep="0.002" iterations="80">
+ *   <body name="cube" static="false" mass="20.0" x=".." y=".." z=".."
+ *         qw=".." qx=".." qy=".." qz=".." comx=".." comy=".." comz=".."
+ *         ixx=".." iyy=".." izz=".." vx=".." vy=".." vz=".." wx=".." wy=".." wz=".."/>
+ *   <joint name="hand/ff/J2" type="hinge" parent=".." child=".." angle=".." lower=".." upper=".."/>
+ * </report>
+ * }</pre>
+ *
+ * <ul>
+ *   <li>mass: g; x, y, z: the centre of mass in world coordinates, cm; qw..qz: the orientation of
+ *       the body frame (at the centre of mass, along the principal axes of inertia);
+ *   <li>comx, comy, comz: the centre of mass in the prototype's own frame, cm;
+ *   <li>ixx, iyy, izz: the principal moments of inertia about the centre of mass, g·cm², about
+ *       the body frame's axes; for a single primitive the body frame is the primitive's own;
+ *   <li>vx..vz: centre-of-mass velocity, cm/s; wx..wz: angular velocity, rad/s, world frame;
+ *   <li>joint angle: degrees for hinges, cm for sliders (0 for fixed and ball joints); lower and
+ *       upper are the limits in the same unit, present only when the joint has limits.
+ * </ul>
+ * Numbers are written with {@link Double#toString} (lossless for the floats JBullet holds).
+ */
+public final class StateReport {
+    private StateReport() {}
+
+    /**
+     * Writes the report.
+     *
+     * @param sim the simulator (read on the calling thread, which must own it)
+     * @param worldName the world file as named by the user
+     * @param file where to write
+     * @throws UncheckedIOException if the file cannot be written
+     */
+    public static void write(Simulator sim, String worldName, Path file) {
+        try (OutputStream out = Files.newOutputStream(file)) {
+            write(sim, worldName, out);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot write report " + file + ": " + e.getMessage(), e);
+        }
+    }
+
+    /**
+     * Writes the report to a stream (left open).
+     *
+     * @param sim the simulator
+     * @param worldName the world file as named by the user
+     * @param out the stream
+     */
+    public static void write(Simulator sim, String worldName, OutputStream out) {
+        try {
+            XMLStreamWriter w = XMLOutputFactory.newFactory().createXMLStreamWriter(out, "UTF-8");
+            w.writeStartDocument("UTF-8", "1.0");
+            w.writeCharacters("\n");
+            w.writeStartElement("report");
+            w.writeAttribute("world", worldName);
+            w.writeAttribute("time", num(sim.time()));
+            w.writeAttribute("steps", Long.toString(sim.steps()));
+            w.writeAttribute("timestep", num(sim.timestep()));
+            w.writeAttribute("iterations", Integer.toString(sim.iterations()));
+            w.writeCharacters("\n");
+            for (PhysicsBody b : sim.physics().bodies().values()) {
+                writeBody(w, b);
+            }
+            for (PhysicsJoint j : sim.physics().joints().values()) {
+                writeJoint(w, j);
+            }
+            w.writeEndElement();
+            w.writeCharacters("\n");
+            w.writeEndDocument();
+            w.flush();
+        } catch (XMLStreamException e) {
+            throw new UncheckedIOException(new IOException("cannot write report", e));
+        }
+    }
+
+    private static void writeBody(XMLStreamWriter w, PhysicsBody b) throws XMLStreamException {
+        Pose pose = b.pose();
+        MassProperties m = b.massProperties();
+        Vec3 inertia = b.isStatic() ? Vec3.ZERO : principal(b);
+        Vec3 com = b.bodyFrameInPrototype().position();
+        Quat q = pose.rotation().canonical();
+        Vec3 v = b.linearVelocity();
+        Vec3 omega = b.angularVelocity();
+        w.writeCharacters("  ");
+        w.writeEmptyElement("body");
+        w.writeAttribute("name", b.name());
+        w.writeAttribute("static", Boolean.toString(b.isStatic()));
+        w.writeAttribute("mass", num(b.isStatic() ? 0 : m.mass()));
+        vec(w, "", pose.position());
+        w.writeAttribute("qw", num(q.w()));
+        w.writeAttribute("qx", num(q.x()));
+        w.writeAttribute("qy", num(q.y()));
+        w.writeAttribute("qz", num(q.z()));
+        vec(w, "com", com);
+        w.writeAttribute("ixx", num(inertia.x()));
+        w.writeAttribute("iyy", num(inertia.y()));
+        w.writeAttribute("izz", num(inertia.z()));
+        vec(w, "v", v);
+        w.writeAttribute("wx", num(omega.x()));
+        w.writeAttribute("wy", num(omega.y()));
+        w.writeAttribute("wz", num(omega.z()));
+        w.writeCharacters("\n");
+    }
+
+    /** The inertia about the body frame's axes (the frame JBullet uses). */
+    private static Vec3 principal(PhysicsBody b) {
+        MassProperties m = b.massProperties();
+        Quat r = b.bodyFrameInPrototype().rotation();
+        org.graspsim.core.math.Mat3 rm = r.toMatrix();
+        org.graspsim.core.math.Mat3 local = rm.transpose().times(m.inertia()).times(rm);
+        return new Vec3(local.m00(), local.m11(), local.m22());
+    }
+
+    private static void writeJoint(XMLStreamWriter w, PhysicsJoint j) throws XMLStreamException {
+        w.writeCharacters("  ");
+        w.writeEmptyElement("joint");
+        w.writeAttribute("name", j.name());
+        w.writeAttribute("type", j.type().xmlName());
+        w.writeAttribute("parent", j.parent().name());
+        w.writeAttribute("child", j.child().name());
+        double value = j.type() == JointType.HINGE ? Math.toDegrees(j.angle()) : j.position();
+        w.writeAttribute("angle", num(value));
+        if (j.plan().limit().isPresent()) {
+            w.writeAttribute("lower", num(j.plan().limit().get().lower()));
+            w.writeAttribute("upper", num(j.plan().limit().get().upper()));
+        }
+        w.writeCharacters("\n");
+    }
+
+    private static void vec(XMLStreamWriter w, String prefix, Vec3 v) throws XMLStreamException {
+        w.writeAttribute(prefix + "x", num(v.x()));
+        w.writeAttribute(prefix + "y", num(v.y()));
+        w.writeAttribute(prefix + "z", num(v.z()));
+    }
+
+    static String num(double d) {
+        return d == 0 ? "0.0" : Double.toString(d).toLowerCase(Locale.ROOT);
+    }
+}
