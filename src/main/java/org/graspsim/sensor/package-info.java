@@ -1,0 +1,8 @@
+/**
+ * Sensor models as pure math (thesis 4.4, 6.3): signal conditioning and tactile sensors computed
+ * from contact samples, with no physics imports. The {@code physics} package gathers the contact
+ * samples from JBullet and feeds them in once per step.
+ *
+ * <p>Units: positions in cm in the body frame, forces in N.
+ */
+package org.graspsim.sensor;
