@@ -17,11 +17,14 @@ public final class PhysicsBody {
     private final RigidBody rigidBody;
     private final MassProperties mass;
     private final Pose bodyFrameInPrototype;
+    private final boolean kinematic;
     private final Transform scratch = new Transform();
     private final Vector3f scratchVector = new Vector3f();
 
-    PhysicsBody(BodyPlan plan, RigidBody rigidBody, MassProperties mass, Pose bodyFrameInPrototype) {
+    PhysicsBody(BodyPlan plan, RigidBody rigidBody, MassProperties mass, Pose bodyFrameInPrototype,
+            boolean kinematic) {
         this.plan = plan;
+        this.kinematic = kinematic;
         this.rigidBody = rigidBody;
         this.mass = mass;
         this.bodyFrameInPrototype = bodyFrameInPrototype;
@@ -52,6 +55,25 @@ public final class PhysicsBody {
      */
     public boolean isStatic() {
         return plan.isStatic();
+    }
+
+    /**
+     * Whether the body is moved by forward kinematics (a kinematic chain, thesis 6.4.2): it
+     * pushes dynamic bodies and is not pushed back.
+     *
+     * @return true for kinematic bodies
+     */
+    public boolean isKinematic() {
+        return kinematic;
+    }
+
+    /**
+     * Places a kinematic body for the next step (JBullet derives its velocity from the move).
+     *
+     * @param pose the body frame's new pose in the world
+     */
+    void moveKinematic(Pose pose) {
+        rigidBody.getMotionState().setWorldTransform(Converter.toBullet(pose));
     }
 
     /**

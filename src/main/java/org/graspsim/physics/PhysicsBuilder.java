@@ -57,6 +57,8 @@ public final class PhysicsBuilder {
 
     private final AssembledWorld world;
     private final List<Problem> problems = new ArrayList<>();
+    private java.util.Set<String> kinematicJoints = java.util.Set.of();
+    private java.util.Set<String> kinematicBodies = java.util.Set.of();
 
     private PhysicsBuilder(AssembledWorld world) {
         this.world = world;
@@ -77,6 +79,8 @@ public final class PhysicsBuilder {
         CollisionDispatcher[] dispatcher = new CollisionDispatcher[1];
         DiscreteDynamicsWorld dynamics =
                 PhysicsWorld.newDynamicsWorld(world.config().gravity(), dispatcher);
+        kinematicJoints = kinematicJoints();
+        kinematicBodies = kinematicBodies(kinematicJoints);
         Map<String, PhysicsBody> bodies = new LinkedHashMap<>();
         for (BodyPlan plan : world.bodies()) {
             PhysicsBody b = buildBody(plan);
@@ -103,6 +107,46 @@ public final class PhysicsBuilder {
         }
         return new PhysicsWorld(dynamics, dispatcher[0], bodies, joints,
                 world.config().iterations());
+    }
+
+    // ---- kinematic chains (thesis 6.4.2, 6.5) ----------------------------------------------
+
+    /** Joints driven by a kinematic motor. */
+    private java.util.Set<String> kinematicJoints() {
+        java.util.Set<String> out = new java.util.LinkedHashSet<>();
+        for (org.graspsim.world.DevicePlan d : world.devices()) {
+            if (d.spec().type().equals("kinematicmotor")) {
+                String j = d.joints().getOrDefault("joint", d.joints().get("connector"));
+                if (j != null) {
+                    out.add(j);
+                }
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Bodies moved by forward kinematics: the child of every kinematic joint, and whatever a
+     * fixed joint carries on a kinematic body (the hand's forearm on the arm's flange).
+     */
+    private java.util.Set<String> kinematicBodies(java.util.Set<String> joints) {
+        java.util.Set<String> out = new java.util.LinkedHashSet<>();
+        boolean changed = true;
+        while (changed) {
+            changed = false;
+            for (JointPlan j : world.joints()) {
+                boolean carried = joints.contains(j.name())
+                        || (j.type() == JointType.FIXED && out.contains(j.parentBody()));
+                if (carried && !isStaticBody(j.childBody()) && out.add(j.childBody())) {
+                    changed = true;
+                }
+            }
+        }
+        return out;
+    }
+
+    private boolean isStaticBody(String name) {
+        return world.body(name).map(BodyPlan::isStatic).orElse(false);
     }
 
     // ---- bodies ------------------------------------------------------------------------------
@@ -146,15 +190,20 @@ public final class PhysicsBuilder {
             inertia = mass.principalMoments();
         }
         Pose start = plan.pose().times(frame);
-        float m = isStatic ? 0f : (float) mass.mass();
+        boolean kinematic = kinematicBodies.contains(plan.name());
+        float m = isStatic || kinematic ? 0f : (float) mass.mass();
         RigidBodyConstructionInfo info = new RigidBodyConstructionInfo(m,
                 new DefaultMotionState(Converter.toBullet(start)), shape,
-                isStatic ? new Vector3f() : Converter.toBullet(inertia));
+                isStatic || kinematic ? new Vector3f() : Converter.toBullet(inertia));
         info.friction = (float) plan.prototype().material().friction();
         info.restitution = (float) plan.prototype().material().restitution();
         RigidBody rb = new RigidBody(info);
         rb.setWorldTransform(Converter.toBullet(start));
-        PhysicsBody body = new PhysicsBody(plan, rb, mass, frame);
+        if (kinematic) {
+            rb.setCollisionFlags(rb.getCollisionFlags() | com.bulletphysics.collision.dispatch.CollisionFlags.KINEMATIC_OBJECT);
+            rb.setActivationState(CollisionObject.DISABLE_DEACTIVATION);
+        }
+        PhysicsBody body = new PhysicsBody(plan, rb, mass, frame, kinematic);
         rb.setUserPointer(body);
         return body;
     }
@@ -193,7 +242,10 @@ public final class PhysicsBuilder {
         Pose jointFrame = jointFrame(plan);
         Pose inParent = parent.pose().inverse().times(jointFrame);
         Pose inChild = child.pose().inverse().times(jointFrame);
-        TypedConstraint c = parent.isStatic() && child.isStatic() ? null
+        boolean kinematic = child.isKinematic();
+        boolean fixedBoth = (parent.isStatic() || parent.isKinematic())
+                && (child.isStatic() || child.isKinematic());
+        TypedConstraint c = fixedBoth ? null
                 : constraint(plan, parent.rigidBody(), child.rigidBody(), inParent, inChild);
         if (!child.isStatic()) {
             child.rigidBody().setActivationState(CollisionObject.DISABLE_DEACTIVATION);
@@ -201,7 +253,7 @@ public final class PhysicsBuilder {
         if (!parent.isStatic()) {
             parent.rigidBody().setActivationState(CollisionObject.DISABLE_DEACTIVATION);
         }
-        return new PhysicsJoint(plan, parent, child, inParent, inChild, c);
+        return new PhysicsJoint(plan, parent, child, inParent, inChild, c, kinematic);
     }
 
     /** The connector frame turned so that its z axis is the joint axis. */
@@ -221,7 +273,8 @@ public final class PhysicsBuilder {
                 Pose flip = new Pose(Vec3.ZERO, Quat.fromAxisAngle(Vec3.X, Math.PI));
                 HingeConstraint h = new HingeConstraint(a, b, Converter.toBullet(inA.times(flip)),
                         Converter.toBullet(inB.times(flip)));
-                plan.limit().ifPresent(l -> setHingeLimit(h, l));
+                plan.limit().ifPresent(l -> setHingeLimit(h, Math.toRadians(l.lower()),
+                        Math.toRadians(l.upper())));
                 return h;
             }
             case SLIDER: {
@@ -259,9 +312,7 @@ public final class PhysicsBuilder {
      * makes the two agree at the limit. Limits beyond ±180° cannot be expressed and are left
      * out (the joint is then free).
      */
-    private static void setHingeLimit(HingeConstraint h, Limit l) {
-        double lo = Math.toRadians(l.lower());
-        double hi = Math.toRadians(l.upper());
+    static void setHingeLimit(HingeConstraint h, double lo, double hi) {
         if (lo < -Math.PI || hi > Math.PI) {
             return;
         }

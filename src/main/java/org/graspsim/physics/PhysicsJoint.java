@@ -1,5 +1,6 @@
 package org.graspsim.physics;
 
+import com.bulletphysics.dynamics.constraintsolver.HingeConstraint;
 import com.bulletphysics.dynamics.constraintsolver.TypedConstraint;
 import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Vec3;
@@ -21,18 +22,124 @@ public final class PhysicsJoint {
     private final Pose frameInParent;
     private final Pose frameInChild;
     private final TypedConstraint constraint;
+    private final boolean kinematic;
     /** unwrapped hinge angle in radians, or slider position in cm, as of the last update */
     private double value;
+    /** commanded position of a kinematic joint: rad for hinges, cm for sliders */
+    private double kinematicPosition;
+    /** limits as given to JBullet: rad, or NaN when the joint has none */
+    private double lowerLimit = Double.NaN;
+    private double upperLimit = Double.NaN;
 
     PhysicsJoint(JointPlan plan, PhysicsBody parent, PhysicsBody child, Pose frameInParent,
-            Pose frameInChild, TypedConstraint constraint) {
+            Pose frameInChild, TypedConstraint constraint, boolean kinematic) {
         this.plan = plan;
+        this.kinematic = kinematic;
         this.parent = parent;
         this.child = child;
         this.frameInParent = frameInParent;
         this.frameInChild = frameInChild;
         this.constraint = constraint;
         this.value = plan.type() == JointType.HINGE ? rawAngle() : position();
+        if (plan.type() == JointType.HINGE && plan.limit().isPresent()) {
+            lowerLimit = Math.toRadians(plan.limit().get().lower());
+            upperLimit = Math.toRadians(plan.limit().get().upper());
+        }
+    }
+
+    /**
+     * Whether the joint is driven kinematically (thesis 6.4.2): its child moves by forward
+     * kinematics, pushes dynamic bodies and is not pushed back.
+     *
+     * @return true for a joint with a kinematic motor (and fixed joints carried by one)
+     */
+    public boolean isKinematic() {
+        return kinematic;
+    }
+
+    /**
+     * Commands the position of a kinematic joint; applied by forward kinematics before the next
+     * physics step.
+     *
+     * @param position rad for hinges, cm for sliders
+     */
+    public void setKinematicPosition(double position) {
+        if (!kinematic) {
+            throw new IllegalStateException("joint '" + name() + "' is not kinematic");
+        }
+        kinematicPosition = position;
+    }
+
+    /**
+     * The commanded position of a kinematic joint.
+     *
+     * @return rad for hinges, cm for sliders
+     */
+    public double kinematicPosition() {
+        return kinematicPosition;
+    }
+
+    /**
+     * The child's pose that the commanded kinematic position gives, from the parent's pose.
+     *
+     * @return the child's body frame in the world
+     */
+    Pose kinematicChildPose() {
+        Pose move = switch (plan.type()) {
+            case HINGE -> new Pose(Vec3.ZERO,
+                    org.graspsim.core.math.Quat.fromAxisAngle(Vec3.Z, kinematicPosition));
+            case SLIDER -> Pose.of(new Vec3(0, 0, kinematicPosition));
+            default -> Pose.IDENTITY;
+        };
+        return parentFrame().times(move).times(frameInChild.inverse());
+    }
+
+    /**
+     * Drives a dynamic hinge with JBullet's angular motor (thesis 6.4.1).
+     *
+     * @param targetVelocity rad/s, positive increases the angle
+     * @param maxImpulsePerIteration g·cm²/s; JBullet clamps the motor impulse per solver
+     *     iteration, so pass maxTorque·dt/iterations for a torque limit (jbullet-notes.md)
+     */
+    public void driveVelocity(double targetVelocity, double maxImpulsePerIteration) {
+        if (constraint instanceof HingeConstraint h) {
+            h.enableAngularMotor(true, (float) targetVelocity, (float) maxImpulsePerIteration);
+            child.rigidBody().activate();
+        } else {
+            throw new IllegalStateException("joint '" + name() + "' is a " + type().xmlName()
+                    + (kinematic ? " driven kinematically" : "") + "; only dynamic hinges take a"
+                    + " velocity motor");
+        }
+    }
+
+    /** Switches a hinge's motor off. */
+    public void releaseMotor() {
+        if (constraint instanceof HingeConstraint h) {
+            h.enableAngularMotor(false, 0f, 0f);
+        }
+    }
+
+    /**
+     * Replaces a hinge's limits (for couplings that move a joint's bounds with another joint).
+     *
+     * @param lower rad, within ±pi
+     * @param upper rad, within ±pi, &ge; lower
+     */
+    public void setLimits(double lower, double upper) {
+        if (constraint instanceof HingeConstraint h) {
+            PhysicsBuilder.setHingeLimit(h, lower, upper);
+            lowerLimit = lower;
+            upperLimit = upper;
+        }
+    }
+
+    /**
+     * The limits currently given to the physics, rad (hinges), NaN when none.
+     *
+     * @return {lower, upper}
+     */
+    public double[] limits() {
+        return new double[] {lowerLimit, upperLimit};
     }
 
     /**

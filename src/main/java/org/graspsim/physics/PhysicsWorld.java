@@ -31,6 +31,7 @@ public final class PhysicsWorld {
     private final CollisionDispatcher dispatcher;
     private final Map<String, PhysicsBody> bodies;
     private final Map<String, PhysicsJoint> joints;
+    private final List<PhysicsJoint> kinematicOrder;
     private volatile Thread owner;
     private int iterations;
 
@@ -40,6 +41,7 @@ public final class PhysicsWorld {
         this.dispatcher = dispatcher;
         this.bodies = Collections.unmodifiableMap(new LinkedHashMap<>(bodies));
         this.joints = Collections.unmodifiableMap(new LinkedHashMap<>(joints));
+        this.kinematicOrder = kinematicOrder(joints.values());
         setIterations(iterations);
         // a fixed solver order keeps runs bit-identical and snapshots exact
         dynamics.getSolverInfo().solverMode &= ~SolverMode.SOLVER_RANDMIZE_ORDER;
@@ -69,10 +71,44 @@ public final class PhysicsWorld {
     public void step(double dt) {
         checkThread();
         Checks.positive(dt, "dt");
+        for (PhysicsJoint j : kinematicOrder) {
+            j.child().moveKinematic(j.kinematicChildPose());
+        }
         dynamics.stepSimulation((float) dt, 0);
         for (PhysicsJoint j : joints.values()) {
             j.update();
         }
+    }
+
+    /** Kinematic joints ordered so that every parent body is placed before its children. */
+    private static List<PhysicsJoint> kinematicOrder(java.util.Collection<PhysicsJoint> all) {
+        List<PhysicsJoint> pending = new ArrayList<>();
+        java.util.Set<String> kinematicChildren = new java.util.HashSet<>();
+        for (PhysicsJoint j : all) {
+            if (j.child().isKinematic()) {
+                pending.add(j);
+                kinematicChildren.add(j.child().name());
+            }
+        }
+        List<PhysicsJoint> order = new ArrayList<>();
+        java.util.Set<String> placed = new java.util.HashSet<>();
+        while (!pending.isEmpty()) {
+            boolean progress = false;
+            for (var it = pending.iterator(); it.hasNext(); ) {
+                PhysicsJoint j = it.next();
+                String p = j.parent().name();
+                if (!kinematicChildren.contains(p) || placed.contains(p)) {
+                    order.add(j);
+                    placed.add(j.child().name());
+                    it.remove();
+                    progress = true;
+                }
+            }
+            if (!progress) {
+                throw new IllegalStateException("kinematic joints form a loop: " + pending);
+            }
+        }
+        return List.copyOf(order);
     }
 
     /**
