@@ -10,7 +10,10 @@ import org.graspsim.core.math.Vec3;
  *
  * <p>A composite prototype may export a connector of one of its nested instances instead of
  * declaring a frame: then {@code instance} names the nested instance and {@code target} the
- * connector there (for a base connector, default: that instance's base connector).
+ * connector there (for a base connector, default: that instance's base connector). An
+ * exported connector has no frame of its own: its {@code type}, {@code pose}, {@code axis} and
+ * {@code limit} are placeholders (fixed, identity, z, none) and the assembler takes them from the
+ * connector it exports.
  *
  * @param name the connector's name, unique in its prototype ("base" for an unnamed base
  *     connector)

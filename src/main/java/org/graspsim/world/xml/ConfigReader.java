@@ -1,0 +1,115 @@
+package org.graspsim.world.xml;
+
+import java.util.LinkedHashMap;
+import java.util.Map;
+import java.util.Optional;
+import org.graspsim.core.SourceLocation;
+import org.graspsim.core.math.Vec3;
+import org.graspsim.world.SimulationConfig;
+
+/** Reads the {@code <config>} block (thesis 6.1.1). */
+final class ConfigReader {
+    /** The longest time step accepted, s. */
+    static final double MAX_TIMESTEP = 0.1;
+    /** The most solver iterations accepted. */
+    static final int MAX_ITERATIONS = 1000;
+
+    private final Values values;
+
+    ConfigReader(Values values) {
+        this.values = values;
+    }
+
+    /**
+     * The configuration and the prototype names its colours refer to.
+     *
+     * @param config the configuration
+     * @param colourRefs where each coloured prototype is named, by name
+     */
+    record Result(SimulationConfig config, Map<String, SourceLocation> colourRefs) {}
+
+    /**
+     * Reads a configuration block; missing values get the defaults.
+     *
+     * @param c the {@code <config>} element
+     * @return the configuration (with defaults where a value has a problem; they are reported)
+     */
+    Result read(XmlElement c) {
+        values.noRepeats(c, "gravity", "timestep", "iterations", "camera");
+        Vec3 gravity = values.single(c, "gravity").flatMap(values::vec3)
+                .orElse(SimulationConfig.DEFAULT_GRAVITY);
+        double timestep = values.single(c, "timestep").flatMap(this::timestep)
+                .orElse(SimulationConfig.DEFAULT_TIMESTEP);
+        int iterations = values.single(c, "iterations").flatMap(this::iterations)
+                .orElse(SimulationConfig.DEFAULT_ITERATIONS);
+        SimulationConfig.Camera camera = values.single(c, "camera").map(this::camera)
+                .orElse(SimulationConfig.Camera.DEFAULT);
+        Map<String, SimulationConfig.Colour> colours = new LinkedHashMap<>();
+        Map<String, SourceLocation> refs = new LinkedHashMap<>();
+        for (XmlElement e : c.children("colour")) {
+            Optional<String> prototype = e.attribute("prototype").map(String::strip);
+            if (prototype.isEmpty()) {
+                if (!e.schemaInvalid()) {
+                    values.error(e.where(), "<colour> needs prototype=\"...\"");
+                }
+                continue;
+            }
+            SourceLocation at = e.attributeWhere("prototype");
+            if (refs.containsKey(prototype.get())) {
+                values.error(at, "a second <colour> for prototype '" + prototype.get()
+                        + "' (first at line " + refs.get(prototype.get()).line() + "); keep one");
+                continue;
+            }
+            refs.put(prototype.get(), at);
+            colour(e).ifPresent(col -> colours.put(prototype.get(), col));
+        }
+        return new Result(
+                new SimulationConfig(gravity, timestep, iterations, camera, colours), refs);
+    }
+
+    private Optional<Double> timestep(XmlElement e) {
+        Optional<Double> v = values.number(e);
+        if (v.isPresent() && !(v.get() > 0 && v.get() <= MAX_TIMESTEP)) {
+            values.error(e.where(), "<timestep> is " + Values.format(v.get())
+                    + " s; it must be > 0 and <= " + MAX_TIMESTEP + " s (default "
+                    + SimulationConfig.DEFAULT_TIMESTEP + ")");
+            return Optional.empty();
+        }
+        return v;
+    }
+
+    private Optional<Integer> iterations(XmlElement e) {
+        Optional<Integer> v = values.integer(e);
+        if (v.isPresent() && (v.get() < 1 || v.get() > MAX_ITERATIONS)) {
+            values.error(e.where(), "<iterations> is " + v.get() + "; it must be 1.."
+                    + MAX_ITERATIONS + " (default " + SimulationConfig.DEFAULT_ITERATIONS + ")");
+            return Optional.empty();
+        }
+        return v;
+    }
+
+    private SimulationConfig.Camera camera(XmlElement e) {
+        values.noRepeats(e, "position", "target");
+        Vec3 position = values.single(e, "position").flatMap(values::vec3)
+                .orElse(SimulationConfig.Camera.DEFAULT.position());
+        Vec3 target = values.single(e, "target").flatMap(values::vec3)
+                .orElse(SimulationConfig.Camera.DEFAULT.target());
+        return new SimulationConfig.Camera(position, target);
+    }
+
+    private Optional<SimulationConfig.Colour> colour(XmlElement e) {
+        Optional<Vec3> rgb = values.vec3(e);
+        if (rgb.isEmpty()) {
+            return Optional.empty();
+        }
+        Vec3 v = rgb.get();
+        for (int i = 0; i < 3; i++) {
+            if (!(v.get(i) >= 0 && v.get(i) <= 1)) {
+                values.error(e.where(), "<colour> is " + v + "; red, green and blue must each be"
+                        + " 0..1");
+                return Optional.empty();
+            }
+        }
+        return Optional.of(new SimulationConfig.Colour(v.x(), v.y(), v.z()));
+    }
+}

@@ -1,0 +1,185 @@
+package org.graspsim.world.xml;
+
+import java.util.ArrayList;
+import java.util.EnumMap;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import org.graspsim.core.SourceLocation;
+import org.graspsim.world.ConnectorSpec;
+import org.graspsim.world.DeviceSpec;
+import org.graspsim.world.GeometrySpec;
+import org.graspsim.world.InstanceSpec;
+import org.graspsim.world.Material;
+import org.graspsim.world.Prototype;
+
+/** Reads an inline {@code <prototype name="...">} (thesis 6.1.2 to 6.1.5). */
+final class PrototypeReader {
+    private final Values values;
+    private final GeometryReader geometries;
+    private final ConnectorReader connectors;
+    private final InstanceReader instances;
+    private final DeviceReader devices;
+    private final InstanceScope scope;
+
+    PrototypeReader(Values values, InstanceReader instances) {
+        this.values = values;
+        this.geometries = new GeometryReader(values);
+        this.connectors = new ConnectorReader(values);
+        this.instances = instances;
+        this.devices = new DeviceReader(values);
+        this.scope = new InstanceScope(values);
+    }
+
+    /**
+     * Reads a prototype.
+     *
+     * @param p the element
+     * @return the prototype, or empty if it has problems (they are reported)
+     */
+    Optional<Prototype> read(XmlElement p) {
+        Optional<String> name = p.attribute("name").map(String::strip);
+        if (name.isEmpty() || name.get().isEmpty()) {
+            values.error(p.where(), "<prototype> needs name=\"...\" (or file=\"...\" naming a"
+                    + " prototype file)");
+            return Optional.empty();
+        }
+        Sink sink = new Sink();
+        Optional<Boolean> isStatic = values.bool(p, "static");
+        sink.ok &= p.attribute("static").isEmpty() || isStatic.isPresent();
+        boolean staticBody = isStatic.orElse(false);
+        Material material = material(p, sink);
+        List<GeometrySpec> geometry = new ArrayList<>();
+        List<ConnectorSpec> connectorList = new ArrayList<>();
+        List<ConnectorSpec> bases = new ArrayList<>();
+        List<InstanceSpec> nested = new ArrayList<>();
+        Map<DeviceSpec.Kind, List<DeviceSpec>> deviceLists = new EnumMap<>(DeviceSpec.Kind.class);
+        for (DeviceSpec.Kind kind : DeviceSpec.Kind.values()) {
+            deviceLists.put(kind, new ArrayList<>());
+        }
+        for (XmlElement child : p.children()) {
+            switch (child.name()) {
+                case "geometry" -> sink.add(geometries.read(child, staticBody), geometry);
+                case "connector" -> sink.add(connectors.read(child), connectorList);
+                case "baseconnector" -> sink.add(connectors.read(child), bases);
+                case "instance" -> sink.add(instances.read(child), nested);
+                default -> DeviceReader.kind(child.name()).ifPresent(
+                        kind -> sink.add(devices.read(child, kind), deviceLists.get(kind)));
+            }
+        }
+        String label = "prototype '" + name.get() + "'";
+        checkBases(p);
+        checkConnectorNames(p, label);
+        checkExports(p, connectorList, bases, label);
+        checkDeviceNames(p, label);
+        scope.check(p.children("instance"), nested, label, true);
+        if (p.children("geometry").isEmpty() && p.children("instance").isEmpty()) {
+            values.error(p.where(), label + " has neither <geometry> nor <instance>: it would"
+                    + " make nothing");
+        }
+        if (!sink.ok) {
+            return Optional.empty();
+        }
+        return Optional.of(new Prototype(name.get(), geometry, material, staticBody,
+                connectorList, bases.stream().findFirst(), nested,
+                deviceLists.get(DeviceSpec.Kind.SENSOR), deviceLists.get(DeviceSpec.Kind.ACTUATOR),
+                deviceLists.get(DeviceSpec.Kind.CONTROLLER),
+                deviceLists.get(DeviceSpec.Kind.COUPLING), p.where()));
+    }
+
+    private Material material(XmlElement p, Sink sink) {
+        values.noRepeats(p, "friction", "restitution");
+        double friction = values.single(p, "friction").flatMap(e -> {
+            Optional<Double> v = values.number(e);
+            if (v.isPresent() && !(v.get() >= 0)) {
+                values.error(e.where(), "<friction> is " + Values.format(v.get())
+                        + "; it must be >= 0 (default 0.5)");
+                return Optional.empty();
+            }
+            sink.ok &= v.isPresent();
+            return v;
+        }).orElse(Material.DEFAULT.friction());
+        double restitution = values.single(p, "restitution").flatMap(e -> {
+            Optional<Double> v = values.number(e);
+            if (v.isPresent() && !(v.get() >= 0 && v.get() <= 1)) {
+                values.error(e.where(), "<restitution> is " + Values.format(v.get())
+                        + "; it must be 0..1 (default 0)");
+                return Optional.empty();
+            }
+            sink.ok &= v.isPresent();
+            return v;
+        }).orElse(Material.DEFAULT.restitution());
+        return new Material(friction, restitution);
+    }
+
+    private void checkBases(XmlElement p) {
+        List<XmlElement> all = p.children("baseconnector");
+        for (int i = 1; i < all.size(); i++) {
+            values.error(all.get(i).where(), "a prototype has at most one <baseconnector>"
+                    + " (first at line " + all.get(0).where().line() + ")");
+        }
+    }
+
+    private void checkConnectorNames(XmlElement p, String label) {
+        Map<String, SourceLocation> seen = new HashMap<>();
+        boolean firstBase = true;
+        for (XmlElement c : p.children()) {
+            Optional<String> name = Optional.empty();
+            if (c.name().equals("connector")) {
+                name = c.attribute("name");
+            } else if (c.name().equals("baseconnector") && firstBase) {
+                firstBase = false;
+                name = Optional.of(c.attribute("name").orElse(ConnectorSpec.BASE_NAME));
+            }
+            if (name.isPresent()) {
+                SourceLocation first = seen.putIfAbsent(name.get(), c.where());
+                if (first != null) {
+                    values.error(c.where(), "duplicate connector name '" + name.get() + "' in "
+                            + label + " (first at line " + first.line() + ")");
+                }
+            }
+        }
+    }
+
+    private void checkExports(XmlElement p, List<ConnectorSpec> connectorList,
+            List<ConnectorSpec> bases, String label) {
+        List<String> names = p.children("instance").stream()
+                .map(e -> e.attribute("name").orElse("")).toList();
+        List<ConnectorSpec> all = new ArrayList<>(connectorList);
+        all.addAll(bases);
+        for (ConnectorSpec c : all) {
+            if (c.instance().isPresent() && !names.contains(c.instance().get())) {
+                values.error(c.where(), "connector '" + c.name() + "' exports from instance '"
+                        + c.instance().get() + "', which is not a nested instance of " + label
+                        + " (nested instances: " + KnownNames.closestTo(c.instance().get(), names)
+                        + ")");
+            }
+        }
+    }
+
+    private void checkDeviceNames(XmlElement p, String label) {
+        Map<String, SourceLocation> seen = new HashMap<>();
+        for (XmlElement d : p.children()) {
+            if (DeviceReader.kind(d.name()).isEmpty() || d.attribute("name").isEmpty()) {
+                continue;
+            }
+            String name = d.attribute("name").get();
+            SourceLocation first = seen.putIfAbsent(name, d.where());
+            if (first != null) {
+                values.error(d.where(), "duplicate device name '" + name + "' in " + label
+                        + " (first at line " + first.line() + "); sensors, actuators,"
+                        + " controllers and couplings share one name space");
+            }
+        }
+    }
+
+    /** Collects read parts and remembers whether any of them failed. */
+    private static final class Sink {
+        boolean ok = true;
+
+        <T> void add(Optional<T> item, List<T> into) {
+            item.ifPresentOrElse(into::add, () -> ok = false);
+        }
+    }
+}

@@ -1,0 +1,220 @@
+package org.graspsim.world.xml;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.InvalidPathException;
+import java.nio.file.Path;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Deque;
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import org.graspsim.core.InputFileException;
+import org.graspsim.core.SourceLocation;
+import org.graspsim.world.InstanceSpec;
+import org.graspsim.world.Prototype;
+import org.graspsim.world.SimulationConfig;
+import org.graspsim.world.WorldDescription;
+
+/**
+ * Reads a world file (thesis 6.1) with everything it references: included libraries and
+ * prototype files, and (for their existence only) mesh files.
+ *
+ * <p>Every problem found in any of these files is collected, reading goes on past it, and all of
+ * them are thrown together at the end as one {@link InputFileException}, each as {@code
+ * file:line:column: message}. The files are validated against {@code world.xsd} by a parser
+ * that refuses DOCTYPE declarations and never resolves external entities or schemas. Paths are
+ * resolved against the file that names them; each file is read once however it is reached.
+ */
+public final class WorldReader {
+    private final Problems problems = new Problems();
+    private final Values values = new Values(problems);
+    private final XmlLoader loader = new XmlLoader(problems);
+    private final Map<InstanceSpec, SourceLocation> prototypeRefs = new HashMap<>();
+    private final InstanceReader instanceReader = new InstanceReader(values, prototypeRefs);
+    private final PrototypeReader prototypeReader = new PrototypeReader(values, instanceReader);
+    private final Map<String, Prototype> prototypes = new LinkedHashMap<>();
+    /** Real paths of the files read so far (a file reached twice is read once). */
+    private final Set<Path> read = new HashSet<>();
+    /** The include chain being read, as the user would name the files, outermost first. */
+    private final Deque<Path> chain = new ArrayDeque<>();
+    private final Deque<Path> realChain = new ArrayDeque<>();
+
+    private WorldReader() {}
+
+    /**
+     * Reads a world file.
+     *
+     * @param worldFile the world file; relative paths in it resolve against its directory
+     * @return the world description
+     * @throws InputFileException with every problem found in the world file and the files it
+     *     references (a world with problems yields no description)
+     */
+    public static WorldDescription read(Path worldFile) {
+        return new WorldReader().readWorld(worldFile);
+    }
+
+    private WorldDescription readWorld(Path worldFile) {
+        Optional<XmlElement> root = loader.load(worldFile, "world");
+        if (root.isEmpty()) {
+            problems.throwIfAny();
+            throw new IllegalStateException("no root and no problem for " + worldFile);
+        }
+        realPath(worldFile).ifPresent(real -> {
+            read.add(real);
+            realChain.push(real);
+        });
+        chain.push(worldFile);
+        ConfigReader.Result config = null;
+        List<InstanceSpec> instances = new ArrayList<>();
+        for (XmlElement child : root.get().children()) {
+            switch (child.name()) {
+                case "config" -> {
+                    if (config == null) {
+                        config = new ConfigReader(values).read(child);
+                    } else {
+                        values.error(child.where(), "a world has at most one <config>; merge"
+                                + " this one into the first");
+                    }
+                }
+                case "include" -> include(child);
+                case "prototype" -> prototype(child);
+                case "instance" -> instanceReader.read(child).ifPresent(instances::add);
+                default -> { } // the schema reported it
+            }
+        }
+        new InstanceScope(values).check(root.get().children("instance"), instances, "the world",
+                false);
+        new PrototypeGraph(values, prototypes, prototypeRefs).check(instances);
+        if (config != null) {
+            checkColours(config);
+        }
+        problems.throwIfAny();
+        return new WorldDescription(worldFile,
+                config == null ? SimulationConfig.defaults() : config.config(), prototypes,
+                instances);
+    }
+
+    private void checkColours(ConfigReader.Result config) {
+        config.colourRefs().forEach((name, where) -> {
+            if (!prototypes.containsKey(name)) {
+                values.error(where, "<colour> for unknown prototype '" + name + "' (known: "
+                        + KnownNames.closestTo(name, prototypes.keySet()) + ")");
+            }
+        });
+    }
+
+    private void include(XmlElement inc) {
+        Optional<Path> file = referencedFile(inc, "file", "included file");
+        if (file.isEmpty()) {
+            return;
+        }
+        Optional<Path> real = realPath(file.get());
+        if (real.isEmpty()) {
+            values.error(inc.attributeWhere("file"), "cannot resolve included file " + file.get());
+            return;
+        }
+        if (realChain.contains(real.get())) {
+            List<String> names = new ArrayList<>();
+            chain.descendingIterator().forEachRemaining(p -> names.add(p.toString()));
+            names.add(file.get().toString());
+            values.error(inc.attributeWhere("file"), "include cycle: "
+                    + String.join(" -> ", names) + "; a file cannot include itself");
+            return;
+        }
+        if (!read.add(real.get())) {
+            return; // already read through another path
+        }
+        Optional<XmlElement> library = loader.load(file.get(), "library");
+        if (library.isEmpty()) {
+            return;
+        }
+        chain.push(file.get());
+        realChain.push(real.get());
+        for (XmlElement child : library.get().children()) {
+            switch (child.name()) {
+                case "include" -> include(child);
+                case "prototype" -> prototype(child);
+                default -> { } // the schema reported it
+            }
+        }
+        chain.pop();
+        realChain.pop();
+    }
+
+    private void prototype(XmlElement p) {
+        if (p.attribute("file").isEmpty()) {
+            prototypeReader.read(p).ifPresent(this::register);
+            return;
+        }
+        for (String extra : List.of("name", "static")) {
+            if (p.attribute(extra).isPresent()) {
+                values.error(p.attributeWhere(extra), "a <prototype file=\"...\"> reference takes"
+                        + " no " + extra + "=; write it in the prototype file");
+            }
+        }
+        if (!p.children().isEmpty()) {
+            values.error(p.children().get(0).where(), "a <prototype file=\"...\"> reference has"
+                    + " no content; write it in the prototype file");
+        }
+        Optional<Path> file = referencedFile(p, "file", "prototype file");
+        Optional<Path> real = file.flatMap(this::realPath);
+        if (real.isEmpty() || !read.add(real.get())) {
+            return; // reported, or already read through another path
+        }
+        loader.load(file.get(), "prototype").ifPresent(root -> {
+            if (root.attribute("file").isPresent()) {
+                values.error(root.attributeWhere("file"), "the root of a prototype file must be"
+                        + " the prototype itself, not another file=\"...\" reference");
+                return;
+            }
+            prototypeReader.read(root).ifPresent(this::register);
+        });
+    }
+
+    private void register(Prototype p) {
+        Prototype first = prototypes.putIfAbsent(p.name(), p);
+        if (first != null) {
+            values.error(p.where(), "duplicate prototype '" + p.name() + "' (first declared at "
+                    + first.where() + ")");
+        }
+    }
+
+    /** Resolves a file attribute against the file containing the element; reports if missing. */
+    private Optional<Path> referencedFile(XmlElement e, String attribute, String what) {
+        Optional<String> name = e.attribute(attribute).map(String::strip);
+        SourceLocation at = e.attributeWhere(attribute);
+        if (name.isEmpty() || name.get().isEmpty()) {
+            if (!e.schemaInvalid() || name.isPresent()) {
+                values.error(at, "<" + e.name() + "> needs " + attribute + "=\"...\" naming the "
+                        + what);
+            }
+            return Optional.empty();
+        }
+        try {
+            Path resolved = e.where().file().resolveSibling(name.get()).normalize();
+            if (!Files.isRegularFile(resolved)) {
+                values.error(at, what + " '" + name.get() + "' not found (looked for "
+                        + resolved.toAbsolutePath() + ")");
+                return Optional.empty();
+            }
+            return Optional.of(resolved);
+        } catch (InvalidPathException | SecurityException ex) {
+            values.error(at, what + " '" + name.get() + "' is not a valid path: " + ex.getMessage());
+            return Optional.empty();
+        }
+    }
+
+    private Optional<Path> realPath(Path file) {
+        try {
+            return Optional.of(file.toRealPath());
+        } catch (IOException | SecurityException e) {
+            return Optional.empty();
+        }
+    }
+}
