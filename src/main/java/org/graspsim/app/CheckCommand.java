@@ -57,7 +57,7 @@ final class CheckCommand implements Callable<Integer> {
         out.println("bodies (mass g; centre of mass in the world, cm):");
         for (PhysicsBody b : physics.bodies().values()) {
             Vec3 c = b.pose().position();
-            out.printf(Locale.ROOT, "  %-28s %-14s %9s  (%.2f, %.2f, %.2f)%s%n", b.name(),
+            out.printf(Locale.ROOT, "  %-28s %-22s %9s  (%.2f, %.2f, %.2f)%s%n", b.name(),
                     b.plan().prototype().name(),
                     b.isStatic() ? "static" : String.format(Locale.ROOT, "%.1f g",
                             b.massProperties().mass()),

@@ -30,7 +30,9 @@ public final class Simulator {
     private final PhysicsWorld physics;
     private final Map<StepPhase, List<StepListener>> listeners = new EnumMap<>(StepPhase.class);
     private double timestep;
-    private double time;
+    /** time and step count when the timestep last changed: time = base + (steps - n) * dt */
+    private double baseTime;
+    private long baseSteps;
     private long steps;
     private double pending;
 
@@ -92,7 +94,6 @@ public final class Simulator {
     public void singleStep() {
         physics.step(timestep);
         steps++;
-        time += timestep;
         checkDivergence();
         run(StepPhase.SENSORS);
         run(StepPhase.USER_HOOK);
@@ -116,7 +117,7 @@ public final class Simulator {
                         + " (centre of mass at %.1f %.1f %.1f cm) or has a non-finite velocity",
                         DIVERGENCE_BOUND, p.x(), p.y(), p.z())
                 : "has a non-finite position (NaN or infinity)";
-        throw new SimulationDivergedException(b.name(), time, detail);
+        throw new SimulationDivergedException(b.name(), time(), detail);
     }
 
     /**
@@ -129,6 +130,8 @@ public final class Simulator {
         if (seconds > 0.1) {
             throw new IllegalArgumentException("timestep must be <= 0.1 s, was " + seconds);
         }
+        baseTime = time();
+        baseSteps = steps;
         timestep = seconds;
     }
 
@@ -165,7 +168,7 @@ public final class Simulator {
      * @return s
      */
     public double time() {
-        return time;
+        return baseTime + (steps - baseSteps) * timestep;
     }
 
     /**
