@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuite xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="https://maven.apache.org/surefire/maven-surefire-plugin/xsd/surefire-test-report.xsd" version="3.0.2" name="org.graspsim.hw.glove.CyberGloveTest" time="5.573" tests="15" errors="0" skipped="0" failures="0">
+<testsuite xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="https://maven.apache.org/surefire/maven-surefire-plugin/xsd/surefire-test-report.xsd" version="3.0.2" name="org.graspsim.hw.glove.CyberGloveTest" time="7.456" tests="16" errors="0" skipped="0" failures="0">
   <properties>
     <property name="java.specification.version" value="17"/>
     <property name="sun.jnu.encoding" value="UTF-8"/>
@@ -11,7 +11,7 @@
     <property name="java.vm.specification.version" value="17"/>
     <property name="sun.java.launcher" value="SUN_STANDARD"/>
     <property name="sun.boot.library.path" value="/usr/lib/jvm/java-17-openjdk-amd64/lib"/>
-    <property name="sun.java.command" value="/work/wt/hw/target/surefire/surefirebooter-20261213075707648_3.jar /work/wt/hw/target/surefire 2026-12-13T07-57-07_537-jvmRun1 surefire-20261213075707648_1tmp surefire_0-20261213075707648_2tmp"/>
+    <property name="sun.java.command" value="/work/wt/hw/target/surefire/surefirebooter-20261213080526203_3.jar /work/wt/hw/target/surefire 2026-12-13T08-05-25_844-jvmRun1 surefire-20261213080526203_1tmp surefire_0-20261213080526203_2tmp"/>
     <property name="jdk.debug" value="release"/>
     <property name="test" value="CyberGloveTest"/>
     <property name="surefire.test.class.path" value="/work/wt/hw/target/test-classes:/work/wt/hw/target/classes:/root/.m2/repository/com/github/stephengold/jbullet/1.0.3/jbullet-1.0.3.jar:/root/.m2/repository/com/github/stephengold/stack-alloc/1.0.2/stack-alloc-1.0.2.jar:/root/.m2/repository/javax/vecmath/vecmath/1.5.2/vecmath-1.5.2.jar:/root/.m2/repository/info/picocli/picocli/4.7.7/picocli-4.7.7.jar:/root/.m2/repository/org/junit/jupiter/junit-jupiter/5.11.4/junit-jupiter-5.11.4.jar:/root/.m2/repository/org/junit/jupiter/junit-jupiter-api/5.11.4/junit-jupiter-api-5.11.4.jar:/root/.m2/repository/org/opentest4j/opentest4j/1.3.0/opentest4j-1.3.0.jar:/root/.m2/repository/org/junit/platform/junit-platform-commons/1.11.4/junit-platform-commons-1.11.4.jar:/root/.m2/repository/org/junit/jupiter/junit-jupiter-params/5.11.4/junit-jupiter-params-5.11.4.jar:/root/.m2/repository/org/junit/jupiter/junit-jupiter-engine/5.11.4/junit-jupiter-engine-5.11.4.jar:/root/.m2/repository/org/junit/platform/junit-platform-engine/1.11.4/junit-platform-engine-1.11.4.jar:/root/.m2/repository/net/jqwik/jqwik/1.9.3/jqwik-1.9.3.jar:/root/.m2/repository/org/apiguardian/apiguardian-api/1.1.2/apiguardian-api-1.1.2.jar:/root/.m2/repository/net/jqwik/jqwik-api/1.9.3/jqwik-api-1.9.3.jar:/root/.m2/repository/net/jqwik/jqwik-web/1.9.3/jqwik-web-1.9.3.jar:/root/.m2/repository/net/jqwik/jqwik-time/1.9.3/jqwik-time-1.9.3.jar:/root/.m2/repository/net/jqwik/jqwik-engine/1.9.3/jqwik-engine-1.9.3.jar:"/>
@@ -27,7 +27,7 @@
     <property name="line.separator" value="&#10;"/>
     <property name="java.vm.specification.vendor" value="Oracle Corporation"/>
     <property name="java.specification.name" value="Java Platform API Specification"/>
-    <property name="surefire.real.class.path" value="/work/wt/hw/target/surefire/surefirebooter-20261213075707648_3.jar"/>
+    <property name="surefire.real.class.path" value="/work/wt/hw/target/surefire/surefirebooter-20261213080526203_3.jar"/>
     <property name="sun.management.compiler" value="HotSpot 64-Bit Tiered Compilers"/>
     <property name="java.runtime.version" value="17.0.15+6-Debian-1deb12u1"/>
     <property name="user.name" value="root"/>
@@ -53,19 +53,20 @@
     <property name="sun.io.unicode.encoding" value="UnicodeLittle"/>
     <property name="java.class.version" value="61.0"/>
   </properties>
-  <testcase name="streamsRecordsAndStopsWithCaretC" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.374"/>
-  <testcase name="sampleErrorIsReported" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.199"/>
-  <testcase name="unpluggedAtStartUpIsReportedFromQueryG" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.125"/>
-  <testcase name="unsupportedBaudRateIsRefusedAtOpen" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.126"/>
-  <testcase name="aPlainFileIsNotASerialDevice" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.003"/>
-  <testcase name="closedPortRefusesReads" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.138"/>
-  <testcase name="unpluggedGloveRaisesEgAndRecovers" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.139"/>
-  <testcase name="timestampIsDecodedWithItsZeroFlags" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.157"/>
-  <testcase name="emulatorDyingMidStreamEndsInPeerClosed" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.29"/>
-  <testcase name="skipsGarbageBytesBeforeAReply" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.133"/>
-  <testcase name="startUpAndPollTwentyTwoSensors" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.124"/>
-  <testcase name="wrongBaudRateFailsAtTheFirstQuery" classname="org.graspsim.hw.glove.CyberGloveTest" time="1.64"/>
-  <testcase name="missingDeviceGivesErrnoText" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.001"/>
-  <testcase name="eighteenSensorGloveSkipsTheDistalSlotsAt38400Baud" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.255"/>
-  <testcase name="onlyNoiseEndsInAProtocolError" classname="org.graspsim.hw.glove.CyberGloveTest" time="1.792"/>
+  <testcase name="streamsRecordsAndStopsWithCaretC" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.452"/>
+  <testcase name="sampleErrorIsReported" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.59"/>
+  <testcase name="unpluggedAtStartUpIsReportedFromQueryG" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.136"/>
+  <testcase name="unsupportedBaudRateIsRefusedAtOpen" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.264"/>
+  <testcase name="aPlainFileIsNotASerialDevice" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.002"/>
+  <testcase name="closedPortRefusesReads" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.152"/>
+  <testcase name="unpluggedGloveRaisesEgAndRecovers" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.153"/>
+  <testcase name="timestampIsDecodedWithItsZeroFlags" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.19"/>
+  <testcase name="emulatorDyingMidStreamEndsInPeerClosed" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.634"/>
+  <testcase name="skipsGarbageBytesBeforeAReply" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.149"/>
+  <testcase name="calibrationFromTheEmulatedGloveDrivesEq68" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.422"/>
+  <testcase name="startUpAndPollTwentyTwoSensors" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.415"/>
+  <testcase name="wrongBaudRateFailsAtTheFirstQuery" classname="org.graspsim.hw.glove.CyberGloveTest" time="1.832"/>
+  <testcase name="missingDeviceGivesErrnoText" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.005"/>
+  <testcase name="eighteenSensorGloveSkipsTheDistalSlotsAt38400Baud" classname="org.graspsim.hw.glove.CyberGloveTest" time="0.205"/>
+  <testcase name="onlyNoiseEndsInAProtocolError" classname="org.graspsim.hw.glove.CyberGloveTest" time="1.772"/>
 </testsuite>

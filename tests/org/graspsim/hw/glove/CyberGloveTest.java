@@ -8,7 +8,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.time.Duration;
 import org.graspsim.hw.EmulatorProcess;
-import org.graspsim.hw.HardwareProtocolException;
 import org.graspsim.hw.NativeIOException;
 import org.graspsim.hw.PeerClosedException;
 import org.graspsim.hw.SerialPort;
@@ -240,8 +239,22 @@ class CyberGloveTest {
         IOException e = assertThrows(IOException.class,
                 () -> port.read(new byte[4], 0, 4, Duration.ZERO));
         assertTrue(e.getMessage().contains("is closed"), e.getMessage());
-        assertThrows(HardwareProtocolException.class, () -> {
-            throw new HardwareProtocolException("type check only");
-        });
+    }
+
+    @Test
+    void calibrationFromTheEmulatedGloveDrivesEq68() throws Exception {
+        String pty = startEmulator();
+        glove = CyberGlove.open(pty, 115200, CyberGlove.Settings.defaults());
+        org.graspsim.teleop.GloveCalibration.Recorder rec =
+                new org.graspsim.teleop.GloveCalibration.Recorder();
+        emulator.control(valuesLine(22, 20));
+        rec.record(glove.poll());
+        emulator.control(valuesLine(22, 220));
+        rec.record(glove.poll());
+        org.graspsim.teleop.GloveMapping mapping = new org.graspsim.teleop.GloveMapping(
+                rec.build(), java.util.List.of(new org.graspsim.teleop.JointMapping(
+                        "FFJ3", GloveSensor.INDEX_MPJ, 1.0, 0.0, 0, 90)));
+        emulator.control(valuesLine(22, 70)); // INDEX_MPJ = 74: (74 - 24) / 200 = 0.25
+        assertEquals(22.5, mapping.targets(glove.poll()).get("FFJ3"), 1e-9);
     }
 }
