@@ -6,11 +6,10 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.physics.PhysicsBody;
-import org.graspsim.physics.PhysicsBuilder;
 import org.graspsim.physics.PhysicsJoint;
 import org.graspsim.physics.PhysicsWorld;
 import org.graspsim.record.StateReport;
-import org.graspsim.sim.Simulator;
+import org.graspsim.sim.devices.SimulatedWorld;
 import org.graspsim.world.AssembledWorld;
 import org.graspsim.world.ConnectorSpec;
 import org.graspsim.world.JointPlan;
@@ -39,7 +38,8 @@ final class CheckCommand implements Callable<Integer> {
     public Integer call() {
         long start = System.nanoTime();
         AssembledWorld w = WorldArgument.load(world);
-        PhysicsWorld physics = PhysicsBuilder.build(w);
+        SimulatedWorld sw = SimulatedWorld.of(w);
+        PhysicsWorld physics = sw.physics();
         double seconds = (System.nanoTime() - start) / 1e9;
         PrintWriter out = spec.commandLine().getOut();
         print(out, w, physics);
@@ -47,7 +47,7 @@ final class CheckCommand implements Callable<Integer> {
                 + " (loaded and built in %.3f s)%n", world, physics.bodies().size(),
                 physics.joints().size(), w.devices().size(), seconds);
         if (report != null) {
-            StateReport.write(new Simulator(w, physics), world.toString(), report);
+            StateReport.write(sw, world.toString(), report);
             out.println("report written to " + report);
         }
         return Main.OK;

@@ -4,10 +4,9 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import org.graspsim.physics.PhysicsBuilder;
 import org.graspsim.record.StateReport;
 import org.graspsim.sim.Simulator;
-import org.graspsim.world.AssembledWorld;
+import org.graspsim.sim.devices.SimulatedWorld;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -54,8 +53,8 @@ final class RunCommand implements Callable<Integer> {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(),
                     "--iterations must be in 1..1000, was " + iterations);
         }
-        AssembledWorld w = WorldArgument.load(world);
-        Simulator sim = new Simulator(w, PhysicsBuilder.build(w));
+        SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
+        Simulator sim = sw.simulator();
         if (timestep != null) {
             sim.setTimestep(timestep);
         }
@@ -75,7 +74,7 @@ final class RunCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "contacts at the end: %d points%n",
                 sim.physics().contactCount());
         if (report != null) {
-            StateReport.write(sim, world.toString(), report);
+            StateReport.write(sw, world.toString(), report);
             out.println("report written to " + report);
         }
         return Main.OK;

@@ -145,6 +145,17 @@ public final class PhysicsBody {
         rigidBody.activate();
     }
 
+    /**
+     * Applies a torque for the next step (cleared after it; static and kinematic bodies ignore it).
+     *
+     * @param torque g·cm²/s², world frame
+     */
+    void applyTorque(Vec3 torque) {
+        if (!plan.isStatic() && !kinematic) {
+            rigidBody.applyTorque(Converter.toBullet(torque));
+        }
+    }
+
     RigidBody rigidBody() {
         return rigidBody;
     }

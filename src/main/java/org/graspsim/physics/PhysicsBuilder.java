@@ -318,8 +318,9 @@ public final class PhysicsBuilder {
         }
         float flo = ScalarUtil.atan2Fast((float) Math.sin(lo), (float) Math.cos(lo));
         float fhi = ScalarUtil.atan2Fast((float) Math.sin(hi), (float) Math.cos(hi));
-        if (lo == hi) {
-            fhi = flo;
+        if (!(fhi > flo)) {
+            // JBullet ignores a limit whose ends coincide: keep a hair's width (1e-5 rad)
+            fhi = flo + 1e-5f;
         }
         // softness 1: engage exactly at the limit (JBullet's default 0.9 engages at 90 %)
         h.setLimit(flo, fhi, 1.0f, 0.3f, 1.0f);

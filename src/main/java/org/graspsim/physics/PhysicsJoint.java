@@ -112,6 +112,17 @@ public final class PhysicsJoint {
         }
     }
 
+    /**
+     * Applies a torque about the joint axis for the next step: +τ on the child, −τ on the parent.
+     *
+     * @param torque g·cm²/s² (1 N·m = 1e7)
+     */
+    public void applyTorque(double torque) {
+        Vec3 t = parentFrame().transformVector(Vec3.Z).times(torque);
+        child.applyTorque(t);
+        parent.applyTorque(t.times(-1));
+    }
+
     /** Switches a hinge's motor off. */
     public void releaseMotor() {
         if (constraint instanceof HingeConstraint h) {

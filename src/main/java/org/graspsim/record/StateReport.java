@@ -16,6 +16,9 @@ import org.graspsim.physics.MassProperties;
 import org.graspsim.physics.PhysicsBody;
 import org.graspsim.physics.PhysicsJoint;
 import org.graspsim.sim.Simulator;
+import org.graspsim.sim.devices.ControllerBinding;
+import org.graspsim.sim.devices.LiveSensor;
+import org.graspsim.sim.devices.SimulatedWorld;
 import org.graspsim.world.JointType;
 
 /**
@@ -27,6 +30,8 @@ import org.graspsim.world.JointType;
  *         qw=".." qx=".." qy=".." qz=".." comx=".." comy=".." comz=".."
  *         ixx=".." iyy=".." izz=".." vx=".." vy=".." vz=".." wx=".." wy=".." wz=".."/>
  *   <joint name="hand/ff/J2" type="hinge" parent=".." child=".." angle=".." lower=".." upper=".."/>
+ *   <sensor name="hand/ff/J2angle" type="jointangle" value=".."/>
+ *   <controller name="hand/ff/J2pid" setpoint=".." output=".." enabled="true"/>
  * </report>
  * }</pre>
  *
@@ -38,7 +43,12 @@ import org.graspsim.world.JointType;
  *       the body frame's axes; for a single primitive the body frame is the primitive's own;
  *   <li>vx..vz: centre-of-mass velocity, cm/s; wx..wz: angular velocity, rad/s, world frame;
  *   <li>joint angle: degrees for hinges, cm for sliders (0 for fixed and ball joints); lower and
- *       upper are the limits in the same unit, present only when the joint has limits.
+ *       upper are the limits in the same unit, present only when the joint has limits;
+ *   <li>sensor value: degrees, deg/s, cm, or N for tactile sensors (after conditioning); a
+ *       tactile array's values as a space-separated list, one per taxel; a coupling's value
+ *       (type sum: the angle sum in degrees; ratio: the slave's deviation in degrees);
+ *   <li>controller setpoint in the sensor's unit, output in the actuator's (deg/s for a
+ *       dynamic motor).
  * </ul>
  * Numbers are written with {@link Double#toString} (lossless for the floats JBullet holds).
  */
@@ -48,12 +58,12 @@ public final class StateReport {
     /**
      * Writes the report.
      *
-     * @param sim the simulator (read on the calling thread, which must own it)
+     * @param sim the simulated world (read on the calling thread, which must own it)
      * @param worldName the world file as named by the user
      * @param file where to write
      * @throws UncheckedIOException if the file cannot be written
      */
-    public static void write(Simulator sim, String worldName, Path file) {
+    public static void write(SimulatedWorld sim, String worldName, Path file) {
         try (OutputStream out = Files.newOutputStream(file)) {
             write(sim, worldName, out);
         } catch (IOException e) {
@@ -64,11 +74,12 @@ public final class StateReport {
     /**
      * Writes the report to a stream (left open).
      *
-     * @param sim the simulator
+     * @param world the simulated world
      * @param worldName the world file as named by the user
      * @param out the stream
      */
-    public static void write(Simulator sim, String worldName, OutputStream out) {
+    public static void write(SimulatedWorld world, String worldName, OutputStream out) {
+        Simulator sim = world.simulator();
         try {
             XMLStreamWriter w = XMLOutputFactory.newFactory().createXMLStreamWriter(out, "UTF-8");
             w.writeStartDocument("UTF-8", "1.0");
@@ -85,6 +96,14 @@ public final class StateReport {
             }
             for (PhysicsJoint j : sim.physics().joints().values()) {
                 writeJoint(w, j);
+            }
+            for (LiveSensor s : world.devices().sensors().values()) {
+                if (!(s instanceof ControllerBinding)) {
+                    writeSensor(w, s);
+                }
+            }
+            for (ControllerBinding c : world.devices().controllers().values()) {
+                writeController(w, c);
             }
             w.writeEndElement();
             w.writeCharacters("\n");
@@ -146,6 +165,34 @@ public final class StateReport {
             w.writeAttribute("lower", num(j.plan().limit().get().lower()));
             w.writeAttribute("upper", num(j.plan().limit().get().upper()));
         }
+        w.writeCharacters("\n");
+    }
+
+    private static void writeSensor(XMLStreamWriter w, LiveSensor s) throws XMLStreamException {
+        w.writeCharacters("  ");
+        w.writeEmptyElement("sensor");
+        w.writeAttribute("name", s.name());
+        w.writeAttribute("type", s.type());
+        double[] v = s.values();
+        StringBuilder b = new StringBuilder();
+        for (int i = 0; i < v.length; i++) {
+            b.append(i == 0 ? "" : " ").append(num(v[i]));
+        }
+        w.writeAttribute("value", b.toString());
+        w.writeCharacters("\n");
+    }
+
+    private static void writeController(XMLStreamWriter w, ControllerBinding c)
+            throws XMLStreamException {
+        w.writeCharacters("  ");
+        w.writeEmptyElement("controller");
+        w.writeAttribute("name", c.name());
+        w.writeAttribute("type", c.type());
+        w.writeAttribute("setpoint", num(c.controller().setpoint()));
+        w.writeAttribute("output", num(c.controller().output()));
+        w.writeAttribute("enabled", Boolean.toString(c.controller().enabled()));
+        w.writeAttribute("sensor", c.source().name());
+        w.writeAttribute("actuator", c.target().name());
         w.writeCharacters("\n");
     }
 

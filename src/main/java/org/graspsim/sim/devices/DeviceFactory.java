@@ -1,0 +1,361 @@
+package org.graspsim.sim.devices;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import org.graspsim.control.DynamicMotorModel;
+import org.graspsim.control.J0Split;
+import org.graspsim.control.JointCoupling;
+import org.graspsim.control.PidController;
+import org.graspsim.control.PidGains;
+import org.graspsim.control.PidSettings;
+import org.graspsim.control.RatioCoupling;
+import org.graspsim.control.TrapezoidalProfile;
+import org.graspsim.core.InputFileException;
+import org.graspsim.core.Problem;
+import org.graspsim.core.math.Vec3;
+import org.graspsim.physics.PhysicsBody;
+import org.graspsim.physics.PhysicsJoint;
+import org.graspsim.physics.PhysicsWorld;
+import org.graspsim.sensor.Conditioning;
+import org.graspsim.sensor.SensitiveRegion;
+import org.graspsim.sensor.SignalConditioning;
+import org.graspsim.sensor.TactileArrayModel;
+import org.graspsim.sensor.TactileSensorModel;
+import org.graspsim.sensor.Taxel;
+import org.graspsim.world.AssembledWorld;
+import org.graspsim.world.DevicePlan;
+import org.graspsim.world.DeviceSpec;
+import org.graspsim.world.Limit;
+
+/** Makes the live devices of a world from its device declarations, reporting all errors at once. */
+final class DeviceFactory {
+    private final AssembledWorld world;
+    private final PhysicsWorld physics;
+    private final List<Problem> problems = new ArrayList<>();
+    private final Map<String, LiveSensor> sensors = new LinkedHashMap<>();
+    private final Map<String, ControllerBinding> controllers = new LinkedHashMap<>();
+    private final Map<String, Actuator> actuators = new LinkedHashMap<>();
+    private final Map<String, Coupling> couplings = new LinkedHashMap<>();
+
+    private DeviceFactory(AssembledWorld world, PhysicsWorld physics) {
+        this.world = world;
+        this.physics = physics;
+    }
+
+    static Devices create(AssembledWorld world, PhysicsWorld physics) {
+        return new DeviceFactory(world, physics).run();
+    }
+
+    private Devices run() {
+        for (DeviceSpec.Kind kind : DeviceSpec.Kind.values()) {
+            for (DevicePlan d : world.devices()) {
+                if (d.spec().kind() == kind) {
+                    make(d);
+                }
+            }
+        }
+        if (!problems.isEmpty()) {
+            throw new InputFileException(problems);
+        }
+        return new Devices(sensors, controllers, actuators, couplings);
+    }
+
+    private void make(DevicePlan d) {
+        Params p = new Params(d.spec(), problems);
+        int before = problems.size();
+        switch (d.spec().kind()) {
+            case SENSOR -> sensor(d, p).ifPresent(s -> {
+                if (problems.size() == before) {
+                    sensors.put(d.name(), s);
+                }
+            });
+            case ACTUATOR -> actuator(d, p).ifPresent(a -> {
+                if (problems.size() == before) {
+                    actuators.put(d.name(), a);
+                }
+            });
+            case CONTROLLER -> controller(d, p);
+            case COUPLING -> coupling(d, p);
+        }
+    }
+
+    private PhysicsJoint joint(DevicePlan d, String ref) {
+        String name = d.joints().get(ref);
+        return name == null ? null : physics.joint(name).orElse(null);
+    }
+
+    private PhysicsJoint theJoint(DevicePlan d, Params p) {
+        PhysicsJoint j = joint(d, "joint");
+        if (j == null) {
+            j = joint(d, "connector");
+        }
+        if (j == null) {
+            p.error("'" + d.spec().name() + "' needs a joint: give joint=\"...\" or"
+                    + " connector=\"...\"");
+        }
+        return j;
+    }
+
+    // ---- sensors -----------------------------------------------------------------------------
+
+    private Optional<LiveSensor> sensor(DevicePlan d, Params p) {
+        String type = d.spec().type();
+        if (type.equals("tactile") || type.equals("tactilearray")) {
+            return tactile(d, p);
+        }
+        PhysicsJoint j = theJoint(d, p);
+        Conditioning c = conditioning(p);
+        if (j == null || c == null) {
+            return Optional.empty();
+        }
+        JointSensor.Quantity q = switch (type) {
+            case "jointangle" -> JointSensor.Quantity.ANGLE;
+            case "jointvelocity" -> JointSensor.Quantity.VELOCITY;
+            default -> JointSensor.Quantity.POSITION;
+        };
+        return Optional.of(new JointSensor(d.name(), type, j, q, new SignalConditioning(c)));
+    }
+
+    /** smoothing (thesis 6.3), scale, offset, range; null after an error. */
+    private Conditioning conditioning(Params p) {
+        double f = p.ranged("smoothing", 0, 0, 0.999999, "");
+        double scale = p.number("scale", 1);
+        double offset = p.number("offset", 0);
+        Optional<double[]> range = p.range("range");
+        if (Double.isNaN(f) || Double.isNaN(scale) || Double.isNaN(offset)) {
+            return null;
+        }
+        Conditioning c = Conditioning.smoothed(f).withScaleOffset(scale, offset);
+        if (range.isPresent()) {
+            c = c.withRange(range.get()[0], range.get()[1]);
+        }
+        return c;
+    }
+
+    private Optional<LiveSensor> tactile(DevicePlan d, Params p) {
+        PhysicsBody body = d.body().flatMap(physics::body).orElse(null);
+        Optional<Vec3> direction = p.vec("direction");
+        if (direction.isEmpty()) {
+            p.error("tactile sensor '" + d.spec().name() + "' needs <direction>x y z</direction>:"
+                    + " the direction of the force it measures, in the prototype's frame");
+        }
+        Conditioning c = conditioning(p);
+        if (body == null || direction.isEmpty() || c == null || isZero(direction.get(), p)) {
+            return Optional.empty();
+        }
+        Vec3 dir = direction.get().normalized();
+        if (d.spec().type().equals("tactile")) {
+            Optional<DeviceSpec.Param> sp = d.spec().param("sphere");
+            SensitiveRegion region = sp.isPresent() ? sphere(sp.get(), p)
+                    : SensitiveRegion.WHOLE_BODY;
+            return region == null ? Optional.empty() : Optional.of(new TactileSensor(d.name(), body,
+                    new TactileSensorModel(dir, region, c)));
+        }
+        List<Taxel> taxels = new ArrayList<>();
+        for (DeviceSpec.Param t : d.spec().all("taxel")) {
+            SensitiveRegion.Sphere s = sphere(t, p);
+            if (s != null) {
+                taxels.add(new Taxel(s.centre(), s.radius(), t.child("direction")
+                        .map(x -> p.vec(x, x.text()).normalized())));
+            }
+        }
+        if (taxels.isEmpty()) {
+            p.error("tactile array '" + d.spec().name() + "' needs at least one <taxel> with"
+                    + " <center> and <radius>");
+            return Optional.empty();
+        }
+        return Optional.of(new TactileSensor(d.name(), body, new TactileArrayModel(taxels, dir, c)));
+    }
+
+    private boolean isZero(Vec3 v, Params p) {
+        if (v.length() < 1e-12) {
+            p.error("<direction> of '" + p.spec().name() + "' must not be zero");
+            return true;
+        }
+        return false;
+    }
+
+    private SensitiveRegion.Sphere sphere(DeviceSpec.Param s, Params p) {
+        Optional<DeviceSpec.Param> c = s.child("center");
+        Optional<DeviceSpec.Param> r = s.child("radius");
+        if (c.isEmpty() || r.isEmpty()) {
+            p.error(s.where(), "<" + s.name() + "> needs <center>x y z</center> and"
+                    + " <radius>cm</radius>");
+            return null;
+        }
+        double radius = p.parse(r.get(), r.get().text());
+        if (!(radius > 0)) {
+            p.error(r.get().where(), "<radius> must be > 0 cm, was " + r.get().text());
+            return null;
+        }
+        return new SensitiveRegion.Sphere(p.vec(c.get(), c.get().text()), radius);
+    }
+
+    // ---- actuators ---------------------------------------------------------------------------
+
+    private Optional<Actuator> actuator(DevicePlan d, Params p) {
+        PhysicsJoint j = theJoint(d, p);
+        if (d.spec().type().equals("dynamicmotor")) {
+            double torque = p.required("maxtorque", "the motor's maximum torque in N·m");
+            double velocity = p.number("maxvelocity", Double.POSITIVE_INFINITY);
+            double friction = p.number("friction", 0);
+            double damping = p.number("damping", 0);
+            if (j == null || Double.isNaN(torque + velocity + friction + damping)) {
+                return Optional.empty();
+            }
+            if (torque < 0 || !(velocity > 0) || friction < 0 || damping < 0) {
+                p.error("dynamic motor '" + d.spec().name() + "': maxtorque, friction and damping"
+                        + " must be >= 0 and maxvelocity > 0 (was " + torque + ", " + friction
+                        + ", " + damping + ", " + velocity + ")");
+                return Optional.empty();
+            }
+            return Optional.of(new DynamicMotor(d.name(), j,
+                    new DynamicMotorModel(torque, velocity, friction), damping));
+        }
+        double vmax = p.required("maxvelocity", "deg/s (cm/s for a slider)");
+        double amax = p.required("maxacceleration", "deg/s² (cm/s² for a slider)");
+        if (j == null || Double.isNaN(vmax + amax)) {
+            return Optional.empty();
+        }
+        if (!(vmax > 0) || !(amax > 0)) {
+            p.error("kinematic motor '" + d.spec().name() + "': maxvelocity and maxacceleration"
+                    + " must be > 0 (was " + vmax + ", " + amax + ")");
+            return Optional.empty();
+        }
+        return Optional.of(new KinematicMotor(d.name(), j, new TrapezoidalProfile(vmax, amax, 0)));
+    }
+
+    // ---- controllers -------------------------------------------------------------------------
+
+    private void controller(DevicePlan d, Params p) {
+        LiveSensor source = sensors.get(d.devices().get("sensor"));
+        Actuator target = actuators.get(d.devices().get("actuator"));
+        if (d.devices().get("sensor") == null || d.devices().get("actuator") == null) {
+            p.error("controller '" + d.spec().name() + "' needs sensor=\"...\" and"
+                    + " actuator=\"...\" (names of devices in the same prototype)");
+            return;
+        }
+        if (source == null || target == null) {
+            return; // their own errors were reported
+        }
+        PidGains gains = gains(d, p);
+        PidSettings settings = settings(p);
+        double setpoint = p.number("setpoint", source.value());
+        if (gains == null || settings == null || Double.isNaN(setpoint)) {
+            return;
+        }
+        PidController pid = new PidController(gains, settings);
+        pid.setSetpoint(setpoint);
+        String enabled = d.spec().refs().get("enabled");
+        if (enabled != null) {
+            pid.setEnabled(Boolean.parseBoolean(enabled) || enabled.equals("1"));
+        }
+        ControllerBinding b = new ControllerBinding(d.name(), pid, source, target);
+        controllers.put(d.name(), b);
+        sensors.put(d.name(), b);
+    }
+
+    private PidGains gains(DevicePlan d, Params p) {
+        double kp = p.required("kp", "the proportional gain (actuator unit per sensor unit)");
+        boolean thesis = d.spec().param("tn").isPresent() || d.spec().param("tv").isPresent();
+        boolean gainsForm = d.spec().param("ki").isPresent() || d.spec().param("kd").isPresent();
+        if (thesis && gainsForm) {
+            p.error("controller '" + d.spec().name() + "' mixes <tn>/<tv> with <ki>/<kd>;"
+                    + " give one form (thesis eq. 2.16: Kp, Tn, Tv; or Kp, Ki, Kd)");
+            return null;
+        }
+        try {
+            if (gainsForm) {
+                double ki = p.number("ki", 0);
+                double kd = p.number("kd", 0);
+                return Double.isNaN(kp + ki + kd) ? null : PidGains.ofKpKiKd(kp, ki, kd);
+            }
+            double tn = p.number("tn", Double.POSITIVE_INFINITY);
+            double tv = p.number("tv", 0);
+            return Double.isNaN(kp + tn + tv) ? null : PidGains.ofKpTnTv(kp, tn, tv);
+        } catch (IllegalArgumentException e) {
+            p.error("controller '" + d.spec().name() + "': " + e.getMessage());
+            return null;
+        }
+    }
+
+    private PidSettings settings(Params p) {
+        double deadband = p.number("deadband", 0);
+        double limit = p.number("integratorlimit", Double.POSITIVE_INFINITY);
+        double leak = p.number("leak", 0);
+        double out = p.number("outputlimit", Double.POSITIVE_INFINITY);
+        if (Double.isNaN(deadband + limit + leak + out)) {
+            return null;
+        }
+        try {
+            PidSettings s = PidSettings.LITERAL.withDeadband(deadband).withLeakRate(leak);
+            if (Double.isFinite(limit)) {
+                s = s.withIntegralLimit(limit);
+            }
+            if (Double.isFinite(out)) {
+                s = s.withOutputLimit(out);
+            }
+            return s;
+        } catch (IllegalArgumentException e) {
+            p.error("controller '" + p.spec().name() + "': " + e.getMessage());
+            return null;
+        }
+    }
+
+    // ---- couplings ---------------------------------------------------------------------------
+
+    private void coupling(DevicePlan d, Params p) {
+        if (d.spec().type().equals("ratio")) {
+            PhysicsJoint master = joint(d, "master");
+            PhysicsJoint slave = joint(d, "slave");
+            double ratio = p.number("ratio", 1);
+            double offset = p.number("offset", 0);
+            double tolerance = p.ranged("tolerance", 0.2, 1e-3, 10, "°");
+            if (master == null || slave == null) {
+                p.error("ratio coupling '" + d.spec().name() + "' needs master=\"J\" and"
+                        + " slave=\"J\" (joints of this prototype)");
+            } else if (!Double.isNaN(ratio + offset + tolerance)) {
+                RatioCouplingBinding c = new RatioCouplingBinding(d.name(), master, slave,
+                        new RatioCoupling(ratio, offset), tolerance);
+                couplings.put(d.name(), c);
+                sensors.put(d.name(), c);
+            }
+            return;
+        }
+        PhysicsJoint first = joint(d, "first");
+        PhysicsJoint second = joint(d, "second");
+        if (first == null || second == null) {
+            p.error("sum coupling '" + d.spec().name() + "' needs first=\"J1\" and second=\"J2\""
+                    + " (joints of this prototype)");
+            return;
+        }
+        J0Split split = d.spec().param("split").map(s -> s.text().equals("j2first")
+                ? J0Split.J2_FIRST : J0Split.EVEN).orElse(J0Split.EVEN);
+        JointCoupling jc = new JointCoupling(limitOf(first), limitOf(second), split);
+        double initial = p.number("setpoint",
+                Math.toDegrees(first.angle() + second.angle()));
+        if (Double.isNaN(initial)) {
+            return;
+        }
+        SumCoupling c = new SumCoupling(d.name(), first, second, controllerOf(first),
+                controllerOf(second), jc, initial);
+        couplings.put(d.name(), c);
+        sensors.put(d.name(), c);
+    }
+
+    private static Limit limitOf(PhysicsJoint j) {
+        return j.plan().limit().orElse(new Limit(-180, 180));
+    }
+
+    private ControllerBinding controllerOf(PhysicsJoint j) {
+        for (ControllerBinding c : controllers.values()) {
+            if (c.target().joint() == j) {
+                return c;
+            }
+        }
+        return null;
+    }
+}

@@ -1,0 +1,107 @@
+package org.graspsim.sim.devices;
+
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import java.util.Optional;
+import org.graspsim.sim.Simulator;
+import org.graspsim.sim.StepPhase;
+
+/**
+ * The live devices of a world, readable by full name, and their place in the step (thesis 4.3):
+ * sensors update in the SENSORS phase; in the CONTROL phase the couplings, then the
+ * controllers, then the actuators act for the next step.
+ */
+public final class Devices {
+    private final Map<String, LiveSensor> sensors;
+    private final Map<String, ControllerBinding> controllers;
+    private final Map<String, Actuator> actuators;
+    private final Map<String, Coupling> couplings;
+
+    Devices(Map<String, LiveSensor> sensors, Map<String, ControllerBinding> controllers,
+            Map<String, Actuator> actuators, Map<String, Coupling> couplings) {
+        this.sensors = Collections.unmodifiableMap(new LinkedHashMap<>(sensors));
+        this.controllers = Collections.unmodifiableMap(new LinkedHashMap<>(controllers));
+        this.actuators = Collections.unmodifiableMap(new LinkedHashMap<>(actuators));
+        this.couplings = Collections.unmodifiableMap(new LinkedHashMap<>(couplings));
+    }
+
+    /**
+     * Creates the devices of a simulator's world and adds them to its phases.
+     *
+     * @param sim the simulator
+     * @return the devices
+     * @throws org.graspsim.core.InputFileException for bad device parameters, all at once
+     */
+    public static Devices install(Simulator sim) {
+        Devices d = DeviceFactory.create(sim.world(), sim.physics());
+        sim.addListener(StepPhase.SENSORS, (s, dt) -> d.updateSensors(new StepFrame(dt, s.physics())));
+        sim.addListener(StepPhase.CONTROL, (s, dt) -> d.control(dt, s.iterations()));
+        d.control(sim.timestep(), sim.iterations());
+        return d;
+    }
+
+    private void updateSensors(StepFrame frame) {
+        for (LiveSensor s : sensors.values()) {
+            s.update(frame);
+        }
+    }
+
+    private void control(double dt, int iterations) {
+        for (Coupling c : couplings.values()) {
+            c.step();
+        }
+        for (ControllerBinding c : controllers.values()) {
+            c.step(dt);
+        }
+        for (Actuator a : actuators.values()) {
+            a.apply(dt, iterations);
+        }
+    }
+
+    /**
+     * Every sensor, including controllers and couplings (whose value is their output or sum).
+     *
+     * @return by full name, in declaration order
+     */
+    public Map<String, LiveSensor> sensors() {
+        return sensors;
+    }
+
+    /**
+     * A sensor by full name (controllers and couplings included).
+     *
+     * @param name e.g. {@code hand/ff/J2angle}
+     * @return the sensor
+     */
+    public Optional<LiveSensor> sensor(String name) {
+        return Optional.ofNullable(sensors.get(name));
+    }
+
+    /**
+     * Every controller.
+     *
+     * @return by full name
+     */
+    public Map<String, ControllerBinding> controllers() {
+        return controllers;
+    }
+
+    /**
+     * Every actuator.
+     *
+     * @return by full name
+     */
+    public Map<String, Actuator> actuators() {
+        return actuators;
+    }
+
+    /**
+     * Every coupling.
+     *
+     * @return by full name
+     */
+    public Map<String, Coupling> couplings() {
+        return couplings;
+    }
+}
