@@ -13,7 +13,9 @@ import org.graspsim.core.math.Vec3;
  * <p>Computed with our own quickhull that always adds the point farthest outside the current
  * hull next. The simplified hull stops after {@code maxVertices} vertices: it is the greedy
  * farthest-point approximation, contained in the exact hull, and {@link #tolerance()} is the
- * largest distance of any input point outside it (measured, not estimated). For points spread
+ * largest distance by which an input point lies in front of one of its face planes (measured,
+ * not estimated): pushing every face plane out by the tolerance gives a polytope that contains
+ * all input points. For points spread
  * evenly over a sphere of radius r the tolerance is at most {@code 8 r / maxVertices} for
  * maxVertices from 16 to 256 (about 0.09 r at the default 64). Input points within a rounding
  * epsilon (1e-11 times the sum of the largest absolute coordinates) of the hull count as on it.
@@ -23,7 +25,8 @@ import org.graspsim.core.math.Vec3;
  *
  * @param vertices the hull's vertices (a subset of the input points)
  * @param mesh the hull's surface, outward-facing triangles over {@code vertices}
- * @param tolerance the largest distance of an input point outside the hull (input units, >= 0)
+ * @param tolerance the largest distance of an input point in front of a face plane of the hull
+ *     (input units, >= 0); 0 for an exact hull
  */
 public record ConvexHull(List<Vec3> vertices, TriangleMesh mesh, double tolerance) {
     /** Default vertex budget for collision hulls (JBullet's support function is O(vertices)). */

@@ -43,7 +43,7 @@ public record Convexity(boolean convex, double tolerance, double maxViolation, S
             return new Convexity(false, 0, 0, "the mesh has no triangles");
         }
         double tol = RELATIVE_TOLERANCE * mesh.bounds().diagonal();
-        MeshTopology topo = MeshTopology.of(mesh);
+        MeshTopology topo = mesh.topology();
         if (!topo.closedAndOriented()) {
             return new Convexity(false, tol, 0, "the mesh is not closed and consistently oriented ("
                     + topo.boundaryEdges() + " open half-edges, " + topo.sameDirectionEdges()

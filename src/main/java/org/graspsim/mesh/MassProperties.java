@@ -74,7 +74,7 @@ public record MassProperties(
         if (!(shell.zeroth > 0)) {
             throw new IllegalArgumentException("the mesh's triangles have zero total area");
         }
-        if (MeshTopology.of(mesh).closedAndOriented()) {
+        if (mesh.topology().closedAndOriented()) {
             Moments solid = solidMoments(mesh, origin);
             if (Math.abs(solid.zeroth) > 1e-12 * diag * diag * diag) {
                 if (solid.zeroth < 0) {

@@ -76,7 +76,7 @@ final class MeshBuilder {
         }
         double[] coords = Arrays.copyOf(xyz, 3 * vertices);
         int[] all = tris.toArray();
-        double diag = TriangleMesh.ofOwned(coords, new int[0]).bounds().diagonal();
+        double diag = TriangleMesh.boundsOf(coords, vertices).diagonal();
         double minDouble = 2 * DEGENERATE_AREA * diag * diag; // |cross| = 2 * area
         IntList kept = new IntList(all.length);
         int dropped = 0;
@@ -100,8 +100,9 @@ final class MeshBuilder {
             throw new InputFileException(SourceLocation.of(file), "all " + triangleCount()
                     + " triangles are degenerate (zero area); expected at least one with area");
         }
-        TriangleMesh mesh = TriangleMesh.ofOwned(coords, kept.toArray());
-        int same = MeshTopology.of(mesh).sameDirectionEdges();
+        // readers check coordinates (finite) and indices (in range) as they go
+        TriangleMesh mesh = TriangleMesh.ofTrusted(coords, kept.toArray());
+        int same = mesh.topology().sameDirectionEdges();
         if (same > 0) {
             warn(SourceLocation.of(file), "inconsistent winding: " + same
                     + " edge(s) are used twice in the same direction by two triangles;"

@@ -1,15 +1,18 @@
 package org.graspsim.mesh;
 
+import java.util.Arrays;
+
 /**
  * Edge connectivity of a triangle mesh on welded vertices (vertices with exactly equal
  * coordinates count as one), so that meshes whose faces were written with their own copies of
  * shared corners are still recognised as closed. Half-edge {@code 3t + k} runs from corner k of
- * triangle t to corner (k + 1) mod 3. Built in O(n) with hashing.
+ * triangle t to corner (k + 1) mod 3. Built in O(n) (plus a sort within each vertex's edges):
+ * half-edges are bucketed by their lower vertex, then grouped by the upper one.
  */
 final class MeshTopology {
     private final TriangleMesh mesh;
     private final int[] weld;
-    private final LongIntMap firstHalfEdge;
+    private final int[] twin;
     private final int sameDirection;
     private final int boundary;
 
@@ -17,21 +20,82 @@ final class MeshTopology {
         this.mesh = mesh;
         this.weld = weld(mesh);
         int[] idx = mesh.indices();
-        firstHalfEdge = new LongIntMap(idx.length);
-        int dup = 0;
-        for (int h = 0; h < idx.length; h++) {
-            if (firstHalfEdge.putIfAbsent(key(h), h) >= 0) {
-                dup++;
-            }
+        int halfEdges = idx.length;
+        int n = mesh.vertexCount();
+        // bucket the half-edges by their lower welded vertex (counting sort)
+        int[] start = new int[n + 1];
+        for (int h = 0; h < halfEdges; h++) {
+            start[Math.min(tail(h), head(h)) + 1]++;
         }
+        for (int v = 0; v < n; v++) {
+            start[v + 1] += start[v];
+        }
+        int[] fill = Arrays.copyOf(start, n);
+        long[] packed = new long[halfEdges];
+        for (int h = 0; h < halfEdges; h++) {
+            int a = tail(h);
+            int b = head(h);
+            packed[fill[Math.min(a, b)]++] = ((long) Math.max(a, b) << 32) | h;
+        }
+        twin = new int[halfEdges];
+        Arrays.fill(twin, -1);
+        int dup = 0;
         int open = 0;
-        for (int h = 0; h < idx.length; h++) {
-            if (firstHalfEdge.get(reverseKey(h)) < 0) {
-                open++;
+        for (int v = 0; v < n; v++) {
+            int from = start[v];
+            int to = start[v + 1];
+            if (to - from > 1) {
+                Arrays.sort(packed, from, to);
+            }
+            int i = from;
+            while (i < to) {
+                int j = i;
+                long upper = packed[i] >>> 32;
+                while (j < to && packed[j] >>> 32 == upper) {
+                    j++;
+                }
+                int[] counts = pair(packed, i, j);
+                dup += Math.max(0, counts[0] - 1) + Math.max(0, counts[1] - 1);
+                if (counts[0] == 0 || counts[1] == 0) {
+                    open += counts[0] + counts[1];
+                }
+                i = j;
             }
         }
         sameDirection = dup;
         boundary = open;
+    }
+
+    /**
+     * Links the half-edges of one undirected edge (packed[i..j)) to partners running the other
+     * way; returns how many run each way.
+     */
+    private int[] pair(long[] packed, int i, int j) {
+        int forwardFirst = -1;
+        int backwardFirst = -1;
+        int forward = 0;
+        int backward = 0;
+        for (int k = i; k < j; k++) {
+            int h = (int) packed[k];
+            if (tail(h) < head(h)) {
+                forward++;
+                if (forwardFirst < 0) {
+                    forwardFirst = h;
+                }
+            } else {
+                backward++;
+                if (backwardFirst < 0) {
+                    backwardFirst = h;
+                }
+            }
+        }
+        if (forwardFirst >= 0 && backwardFirst >= 0) {
+            for (int k = i; k < j; k++) {
+                int h = (int) packed[k];
+                twin[h] = tail(h) < head(h) ? backwardFirst : forwardFirst;
+            }
+        }
+        return new int[] {forward, backward};
     }
 
     /**
@@ -86,26 +150,18 @@ final class MeshTopology {
 
     /** The welded head vertex of half-edge h. */
     int head(int h) {
-        int t = h / 3;
-        return weld[mesh.indices()[3 * t + (h % 3 + 1) % 3]];
-    }
-
-    private long key(int h) {
-        return ((long) tail(h) << 32) | head(h);
-    }
-
-    private long reverseKey(int h) {
-        return ((long) head(h) << 32) | tail(h);
+        int k = h % 3;
+        return weld[mesh.indices()[k == 2 ? h - 2 : h + 1]];
     }
 
     /**
      * The half-edge running the other way along the same edge.
      *
      * @param h a half-edge
-     * @return the first half-edge found from head(h) to tail(h), or -1 if there is none
+     * @return a half-edge from head(h) to tail(h), or -1 if there is none
      */
     int twin(int h) {
-        return firstHalfEdge.get(reverseKey(h));
+        return twin[h];
     }
 
     /**

@@ -16,11 +16,11 @@ final class OffReader {
     static MeshLoad read(Path file) {
         TextLines text = TextLines.read(file);
         Cursor c = new Cursor(text);
-        String[] header = c.next();
-        if (header == null) {
+        if (!c.next()) {
             throw text.error(1, "empty file; expected the header 'OFF'");
         }
         int headerLine = c.line;
+        String[] header = c.strings();
         String rest = afterKeyword(header[0]);
         if (rest == null) {
             throw text.error(headerLine, "expected the header 'OFF' (or COFF, NOFF), found '"
@@ -29,12 +29,12 @@ final class OffReader {
         String[] counts = countsOf(rest, header);
         int countLine = headerLine;
         if (counts.length == 0) {
-            counts = c.next();
-            countLine = c.line;
-            if (counts == null) {
+            if (!c.next()) {
                 throw text.error(text.count(), "file ends after the header; expected the counts"
                         + " 'vertices faces edges'");
             }
+            counts = c.strings();
+            countLine = c.line;
         }
         if (counts.length < 2) {
             throw text.error(countLine, "expected the counts 'vertices faces edges', found '"
@@ -48,41 +48,38 @@ final class OffReader {
         }
         MeshBuilder b = new MeshBuilder(file);
         for (int i = 0; i < nv; i++) {
-            String[] t = c.next();
-            if (t == null) {
+            if (!c.next()) {
                 throw text.error(text.count(), "file ends after " + i + " of " + nv
                         + " vertices declared in line " + countLine + "; expected vertex " + i
                         + " as 'x y z'");
             }
-            if (t.length < 3) {
+            if (c.size() < 3) {
                 throw text.error(c.line, "vertex " + i + " needs 3 coordinates 'x y z', found '"
-                        + String.join(" ", t) + "'");
+                        + String.join(" ", c.strings()) + "'");
             }
-            b.vertex(ObjReader.number(text, c.line, t[0]), ObjReader.number(text, c.line, t[1]),
-                    ObjReader.number(text, c.line, t[2]));
+            b.vertex(c.number(0), c.number(1), c.number(2));
         }
         int[] poly = new int[16];
         for (int f = 0; f < nf; f++) {
-            String[] t = c.next();
-            if (t == null) {
+            if (!c.next()) {
                 throw text.error(text.count(), "file ends after " + f + " of " + nf
                         + " faces declared in line " + countLine + "; expected face " + f
                         + " as 'n i1 ... in'");
             }
-            int n = count(text, c.line, t[0], "face vertex count");
+            int n = c.natural(0, "face vertex count");
             if (n < 3) {
                 throw text.error(c.line, "face " + f + " has " + n
                         + " vertices; expected at least 3");
             }
-            if (t.length < n + 1) {
+            if (c.size() < n + 1) {
                 throw text.error(c.line, "face " + f + " declares " + n + " vertices but lists "
-                        + (t.length - 1) + " indices");
+                        + (c.size() - 1) + " indices");
             }
             if (poly.length < n) {
                 poly = new int[n];
             }
             for (int k = 0; k < n; k++) {
-                int v = count(text, c.line, t[k + 1], "vertex index");
+                int v = c.natural(k + 1, "vertex index");
                 if (v >= nv) {
                     throw text.error(c.line, "vertex index " + v + " in face " + f
                             + " is out of range: valid are 0.." + (nv - 1));
@@ -128,25 +125,60 @@ final class OffReader {
         throw text.error(line, "expected a " + what + " (an integer >= 0), found '" + token + "'");
     }
 
-    /** Walks the non-blank, comment-stripped lines. */
+    /** Walks the non-blank, comment-stripped lines, token by token without copying. */
     private static final class Cursor {
         private final TextLines text;
+        private int[] spans = new int[32];
+        private final int[] count = new int[1];
         int line;
 
         Cursor(TextLines text) {
             this.text = text;
         }
 
-        /** The next line's tokens, or null at the end; {@link #line} is its number. */
-        String[] next() {
+        /** Moves to the next line with tokens; {@link #line} is its number. */
+        boolean next() {
             while (line < text.count()) {
                 line++;
-                String[] t = TextLines.tokens(TextLines.uncomment(text.line(line)));
-                if (t.length > 0) {
-                    return t;
+                spans = text.tokens(line, spans, count);
+                if (count[0] > 0) {
+                    return true;
                 }
             }
-            return null;
+            return false;
+        }
+
+        int size() {
+            return count[0];
+        }
+
+        String string(int k) {
+            return text.text(spans[2 * k], spans[2 * k + 1]);
+        }
+
+        String[] strings() {
+            String[] out = new String[count[0]];
+            for (int k = 0; k < out.length; k++) {
+                out[k] = string(k);
+            }
+            return out;
+        }
+
+        double number(int k) {
+            double d = text.number(spans[2 * k], spans[2 * k + 1]);
+            if (Double.isNaN(d)) {
+                throw text.error(line, "expected a finite number, found '" + string(k) + "'");
+            }
+            return d;
+        }
+
+        int natural(int k, String what) {
+            int v = text.natural(spans[2 * k], spans[2 * k + 1]);
+            if (v < 0) {
+                throw text.error(line, "expected a " + what + " (an integer >= 0), found '"
+                        + string(k) + "'");
+            }
+            return v;
         }
     }
 }

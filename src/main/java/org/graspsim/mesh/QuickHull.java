@@ -22,7 +22,7 @@ final class QuickHull {
             new PriorityQueue<>((a, b) -> Double.compare(b.farDist, a.farDist));
     private int vertices;
     private int visit;
-    private double skipped;
+    private final IntList skipped = new IntList();
 
     /** A triangular face with its outward plane and the points outside it that it owns. */
     private static final class Face {
@@ -81,7 +81,8 @@ final class QuickHull {
      * Builds the hull.
      *
      * @param maxVertices stop when the hull has this many vertices (>= 4)
-     * @return the largest distance of an input point left outside the hull (0 if none)
+     * @return the largest distance by which an input point lies in front of a face plane of
+     *     the hull (0 if none): every point is inside the hull with its planes pushed out by it
      * @throws Coplanar if the points span no volume
      */
     double build(int maxVertices) throws Coplanar {
@@ -91,14 +92,61 @@ final class QuickHull {
             while (f != null && f.dead) {
                 f = queue.poll();
             }
-            if (f == null) {
-                return skipped;
-            }
-            if (vertices >= maxVertices) {
-                return Math.max(skipped, f.farDist);
+            if (f == null || vertices >= maxVertices) {
+                return outside();
             }
             addPoint(f);
         }
+    }
+
+    /**
+     * The largest plane distance of the points still outside: those in live conflict lists
+     * (every point outside the hull is in one) and those skipped. The faces a point sees form a
+     * connected patch around the face that owns it, so a walk over that patch finds its maximum.
+     */
+    private double outside() {
+        List<Face> live = new ArrayList<>();
+        for (Face f : faces) {
+            if (!f.dead) {
+                live.add(f);
+            }
+        }
+        double worst = 0;
+        List<Face> stack = new ArrayList<>();
+        for (Face owner : live) {
+            for (int k = 0; owner.conflict != null && k < owner.conflict.size(); k++) {
+                worst = Math.max(worst, farthestSeen(owner.conflict.get(k), owner, stack));
+            }
+        }
+        for (int k = 0; k < skipped.size(); k++) {
+            for (Face f : live) {
+                worst = Math.max(worst, dist(f, skipped.get(k)));
+            }
+        }
+        return worst;
+    }
+
+    private double farthestSeen(int point, Face owner, List<Face> stack) {
+        visit++;
+        owner.seen = visit;
+        stack.clear();
+        stack.add(owner);
+        double best = dist(owner, point);
+        while (!stack.isEmpty()) {
+            HalfEdge e = stack.remove(stack.size() - 1).edge;
+            for (int j = 0; j < 3; j++, e = e.next) {
+                Face g = e.twin.face;
+                if (g.seen != visit) {
+                    g.seen = visit;
+                    double d = dist(g, point);
+                    if (d > 0) {
+                        best = Math.max(best, d);
+                        stack.add(g);
+                    }
+                }
+            }
+        }
+        return best;
     }
 
     /** The live faces as vertex index triples (indices into the input). */
@@ -144,11 +192,17 @@ final class QuickHull {
         int v0 = lo[axis];
         int v1 = hi[axis];
         double[] u = sub(v1, v0);
+        double ul = norm(u);
         int v2 = -1;
         double best = eps;
         for (int i = 0; i < n; i++) {
-            double[] w = sub(i, v0);
-            double d = norm(cross(u, w)) / norm(u);
+            double wx = p[3 * i] - p[3 * v0];
+            double wy = p[3 * i + 1] - p[3 * v0 + 1];
+            double wz = p[3 * i + 2] - p[3 * v0 + 2];
+            double cx = u[1] * wz - u[2] * wy;
+            double cy = u[2] * wx - u[0] * wz;
+            double cz = u[0] * wy - u[1] * wx;
+            double d = Math.sqrt(cx * cx + cy * cy + cz * cz) / ul;
             if (d > best) {
                 best = d;
                 v2 = i;
@@ -162,8 +216,8 @@ final class QuickHull {
         int v3 = -1;
         best = eps;
         for (int i = 0; i < n; i++) {
-            double[] w = sub(i, v0);
-            double d = Math.abs(dot(nrm, w)) / len;
+            double d = Math.abs(nrm[0] * (p[3 * i] - p[3 * v0]) + nrm[1] * (p[3 * i + 1]
+                    - p[3 * v0 + 1]) + nrm[2] * (p[3 * i + 2] - p[3 * v0 + 2])) / len;
             if (d > best) {
                 best = d;
                 v3 = i;
@@ -351,7 +405,7 @@ final class QuickHull {
 
     /** Leaves out a point whose visible region is not a disc (numerical degeneracy). */
     private void skip(Face f, int eye) {
-        skipped = Math.max(skipped, f.farDist);
+        skipped.add(eye);
         for (int k = 0; k < f.conflict.size(); k++) {
             if (f.conflict.get(k) == eye) {
                 f.conflict.swapRemove(k);

@@ -16,6 +16,8 @@ import org.graspsim.core.math.Vec3;
 public final class TriangleMesh {
     private final double[] xyz;
     private final int[] triangles;
+    /** Computed on first use; a race computes it twice, harmlessly (it is immutable). */
+    private volatile MeshTopology topology;
 
     private TriangleMesh(double[] xyz, int[] triangles) {
         this.xyz = xyz;
@@ -50,6 +52,11 @@ public final class TriangleMesh {
             xyz[3 * i + 2] = v.z();
         }
         return ofOwned(xyz, triangles.clone());
+    }
+
+    /** Takes ownership of arrays the caller has already checked (no copy, no checks). */
+    static TriangleMesh ofTrusted(double[] xyz, int[] triangles) {
+        return new TriangleMesh(xyz, triangles);
     }
 
     /** Takes ownership of the arrays (no copy); checks them. */
@@ -188,6 +195,16 @@ public final class TriangleMesh {
         return triangles;
     }
 
+    /** The edge connectivity, computed once. */
+    MeshTopology topology() {
+        MeshTopology t = topology;
+        if (t == null) {
+            t = MeshTopology.of(this);
+            topology = t;
+        }
+        return t;
+    }
+
     /**
      * The axis-aligned bounding box of all vertices.
      *
@@ -198,14 +215,26 @@ public final class TriangleMesh {
         if (xyz.length == 0) {
             throw new IllegalStateException("an empty mesh has no bounds");
         }
-        double[] lo = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE};
-        double[] hi = {-Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
-        for (int i = 0; i < xyz.length; i++) {
-            int a = i % 3;
-            lo[a] = Math.min(lo[a], xyz[i]);
-            hi[a] = Math.max(hi[a], xyz[i]);
+        return boundsOf(xyz, xyz.length / 3);
+    }
+
+    /** The bounds of the first n points of a flat coordinate array (n >= 1). */
+    static Bounds boundsOf(double[] xyz, int n) {
+        double x0 = xyz[0];
+        double y0 = xyz[1];
+        double z0 = xyz[2];
+        double x1 = x0;
+        double y1 = y0;
+        double z1 = z0;
+        for (int i = 3; i < 3 * n; i += 3) {
+            x0 = Math.min(x0, xyz[i]);
+            x1 = Math.max(x1, xyz[i]);
+            y0 = Math.min(y0, xyz[i + 1]);
+            y1 = Math.max(y1, xyz[i + 1]);
+            z0 = Math.min(z0, xyz[i + 2]);
+            z1 = Math.max(z1, xyz[i + 2]);
         }
-        return new Bounds(new Vec3(lo[0], lo[1], lo[2]), new Vec3(hi[0], hi[1], hi[2]));
+        return new Bounds(new Vec3(x0, y0, z0), new Vec3(x1, y1, z1));
     }
 
     /**
