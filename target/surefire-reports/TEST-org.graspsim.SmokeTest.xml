@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuite xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="https://maven.apache.org/surefire/maven-surefire-plugin/xsd/surefire-test-report.xsd" version="3.0.2" name="org.graspsim.SmokeTest" time="0.003" tests="1" errors="0" skipped="0" failures="0">
+<testsuite xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="https://maven.apache.org/surefire/maven-surefire-plugin/xsd/surefire-test-report.xsd" version="3.0.2" name="org.graspsim.SmokeTest" time="0.002" tests="1" errors="0" skipped="0" failures="0">
   <properties>
     <property name="java.specification.version" value="17"/>
     <property name="sun.jnu.encoding" value="UTF-8"/>
@@ -11,7 +11,7 @@
     <property name="java.vm.specification.version" value="17"/>
     <property name="sun.java.launcher" value="SUN_STANDARD"/>
     <property name="sun.boot.library.path" value="/usr/lib/jvm/java-17-openjdk-amd64/lib"/>
-    <property name="sun.java.command" value="/work/wt/mesh/target/surefire/surefirebooter-20261213080744451_3.jar /work/wt/mesh/target/surefire 2026-12-13T08-07-44_340-jvmRun1 surefire-20261213080744451_1tmp surefire_0-20261213080744451_2tmp"/>
+    <property name="sun.java.command" value="/work/wt/mesh/target/surefire/surefirebooter-20261213080908894_3.jar /work/wt/mesh/target/surefire 2026-12-13T08-09-08_822-jvmRun1 surefire-20261213080908894_1tmp surefire_0-20261213080908894_2tmp"/>
     <property name="jdk.debug" value="release"/>
     <property name="surefire.test.class.path" value="/work/wt/mesh/target/test-classes:/work/wt/mesh/target/classes:/root/.m2/repository/com/github/stephengold/jbullet/1.0.3/jbullet-1.0.3.jar:/root/.m2/repository/com/github/stephengold/stack-alloc/1.0.2/stack-alloc-1.0.2.jar:/root/.m2/repository/javax/vecmath/vecmath/1.5.2/vecmath-1.5.2.jar:/root/.m2/repository/info/picocli/picocli/4.7.7/picocli-4.7.7.jar:/root/.m2/repository/org/junit/jupiter/junit-jupiter/5.11.4/junit-jupiter-5.11.4.jar:/root/.m2/repository/org/junit/jupiter/junit-jupiter-api/5.11.4/junit-jupiter-api-5.11.4.jar:/root/.m2/repository/org/opentest4j/opentest4j/1.3.0/opentest4j-1.3.0.jar:/root/.m2/repository/org/junit/platform/junit-platform-commons/1.11.4/junit-platform-commons-1.11.4.jar:/root/.m2/repository/org/junit/jupiter/junit-jupiter-params/5.11.4/junit-jupiter-params-5.11.4.jar:/root/.m2/repository/org/junit/jupiter/junit-jupiter-engine/5.11.4/junit-jupiter-engine-5.11.4.jar:/root/.m2/repository/org/junit/platform/junit-platform-engine/1.11.4/junit-platform-engine-1.11.4.jar:/root/.m2/repository/net/jqwik/jqwik/1.9.3/jqwik-1.9.3.jar:/root/.m2/repository/org/apiguardian/apiguardian-api/1.1.2/apiguardian-api-1.1.2.jar:/root/.m2/repository/net/jqwik/jqwik-api/1.9.3/jqwik-api-1.9.3.jar:/root/.m2/repository/net/jqwik/jqwik-web/1.9.3/jqwik-web-1.9.3.jar:/root/.m2/repository/net/jqwik/jqwik-time/1.9.3/jqwik-time-1.9.3.jar:/root/.m2/repository/net/jqwik/jqwik-engine/1.9.3/jqwik-engine-1.9.3.jar:"/>
     <property name="sun.cpu.endian" value="little"/>
@@ -26,7 +26,7 @@
     <property name="line.separator" value="&#10;"/>
     <property name="java.vm.specification.vendor" value="Oracle Corporation"/>
     <property name="java.specification.name" value="Java Platform API Specification"/>
-    <property name="surefire.real.class.path" value="/work/wt/mesh/target/surefire/surefirebooter-20261213080744451_3.jar"/>
+    <property name="surefire.real.class.path" value="/work/wt/mesh/target/surefire/surefirebooter-20261213080908894_3.jar"/>
     <property name="sun.management.compiler" value="HotSpot 64-Bit Tiered Compilers"/>
     <property name="java.runtime.version" value="17.0.15+6-Debian-1deb12u1"/>
     <property name="user.name" value="root"/>
@@ -52,5 +52,5 @@
     <property name="sun.io.unicode.encoding" value="UnicodeLittle"/>
     <property name="java.class.version" value="61.0"/>
   </properties>
-  <testcase name="arithmetic" classname="org.graspsim.SmokeTest" time="0.003"/>
+  <testcase name="arithmetic" classname="org.graspsim.SmokeTest" time="0.001"/>
 </testsuite>

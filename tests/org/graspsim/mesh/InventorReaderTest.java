@@ -29,7 +29,8 @@ class InventorReaderTest {
     @Test
     void skipsUnknownNodesWithOneWarningPerType() {
         MeshLoad load = load("unknown_nodes.iv");
-        assertEquals(1, warningsContaining(load, "node type Material ("), load.warnings().toString());
+        assertEquals(1, warningsContaining(load, "node type Material ("),
+                load.warnings().toString());
         assertTrue(warningsContaining(load, "node type Material (5 nodes") == 1,
                 load.warnings().toString());
         for (String type : new String[] {"EventCallback", "DrawStyle", "LightModel", "Texture2",

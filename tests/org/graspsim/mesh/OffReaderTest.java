@@ -64,7 +64,8 @@ class OffReaderTest {
     @Test
     void warnsOnceAboutInconsistentWindingWithACount() {
         MeshLoad load = load("winding.off");
-        assertEquals(1, warningsContaining(load, "inconsistent winding"), load.warnings().toString());
+        assertEquals(1, warningsContaining(load, "inconsistent winding"),
+                load.warnings().toString());
         assertTrue(load.warnings().get(0).message().startsWith("inconsistent winding: 4 edge(s)"),
                 load.warnings().toString());
         assertEquals(MassProperties.Method.SURFACE, MassProperties.of(load.mesh(), 1).method());

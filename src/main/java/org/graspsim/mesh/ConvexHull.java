@@ -15,10 +15,13 @@ import org.graspsim.core.math.Vec3;
  * farthest-point approximation, contained in the exact hull, and {@link #tolerance()} is the
  * largest distance by which an input point lies in front of one of its face planes (measured,
  * not estimated): pushing every face plane out by the tolerance gives a polytope that contains
- * all input points. For points spread
- * evenly over a sphere of radius r the tolerance is at most {@code 8 r / maxVertices} for
- * maxVertices from 16 to 256 (about 0.09 r at the default 64). Input points within a rounding
- * epsilon (1e-11 times the sum of the largest absolute coordinates) of the hull count as on it.
+ * all input points.
+ *
+ * <p>Documented bound: for points spread evenly over a sphere of radius r the tolerance is at
+ * most {@code 8 r / maxVertices} for maxVertices from 16 to 256 (measured on 2000 points:
+ * 3.2 r to 4.4 r divided by maxVertices, 0.058 r at the default 64). Input points within a
+ * rounding epsilon (1e-11 times the sum of the largest absolute coordinates) of the hull count
+ * as on it.
  *
  * <p>Coplanar points give a flat hull: a convex polygon, simplified by repeatedly dropping the
  * vertex that spans the smallest triangle with its neighbours; its mesh holds both sides.

@@ -8,7 +8,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import org.graspsim.core.InputFileException;
+import org.graspsim.core.Problem;
 import org.graspsim.core.SourceLocation;
+import org.graspsim.core.math.Mat3;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.mesh.InventorNode.Scope;
@@ -35,7 +37,7 @@ final class InventorParser {
         final List<Path> stack = new ArrayList<>();
         final Map<String, SourceLocation> skippedFirst = new LinkedHashMap<>();
         final Map<String, Integer> skippedCount = new HashMap<>();
-        final List<org.graspsim.core.Problem> warnings = new ArrayList<>();
+        final List<Problem> warnings = new ArrayList<>();
     }
 
     private InventorParser(InventorTokens in, Context context) {
@@ -102,7 +104,7 @@ final class InventorParser {
                 if (!in.at(Kind.END)) {
                     throw in.error(stray, "unexpected '}' outside any node; expected a node");
                 }
-                context.warnings.add(new org.graspsim.core.Problem(in.where(stray),
+                context.warnings.add(new Problem(in.where(stray),
                         "ignored stray '}' at the end of the file"));
                 break;
             }
@@ -336,7 +338,7 @@ final class InventorParser {
     /** Inventor's matrix is written row by row for row vectors: p' = p M, translation last. */
     private Affine matrix(Token field) {
         double[] m = numbers(field, 16, 16);
-        return new Affine(new org.graspsim.core.math.Mat3(
+        return new Affine(new Mat3(
                 m[0], m[4], m[8], m[1], m[5], m[9], m[2], m[6], m[10]),
                 new Vec3(m[12], m[13], m[14]));
     }
@@ -525,7 +527,7 @@ final class InventorParser {
      * @param exact the required total, or -1 for any multiple of group
      */
     private double[] numbers(Token field, int group, int exact) {
-        List<Double> out = new ArrayList<>();
+        DoubleList out = new DoubleList();
         if (in.at(Kind.OPEN_BRACKET)) {
             Token open = in.next();
             while (!in.at(Kind.CLOSE_BRACKET)) {
@@ -547,11 +549,28 @@ final class InventorParser {
                     + " numbers; expected " + (exact >= 0 ? String.valueOf(exact)
                             : "a multiple of " + group));
         }
-        double[] a = new double[out.size()];
-        for (int i = 0; i < a.length; i++) {
-            a[i] = out.get(i);
+        return out.toArray();
+    }
+
+    /** A growable list of doubles. */
+    private static final class DoubleList {
+        private double[] data = new double[48];
+        private int size;
+
+        void add(double v) {
+            if (size == data.length) {
+                data = java.util.Arrays.copyOf(data, size * 2);
+            }
+            data[size++] = v;
         }
-        return a;
+
+        int size() {
+            return size;
+        }
+
+        double[] toArray() {
+            return java.util.Arrays.copyOf(data, size);
+        }
     }
 
     /** Reads one integer or a bracketed list, with the line of each. */

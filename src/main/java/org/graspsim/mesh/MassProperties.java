@@ -160,7 +160,8 @@ public record MassProperties(
             corners(mesh, idx, t, origin, v);
             double area = heronArea(v);
             m.zeroth += area;
-            // centroid (A + B + C) / 3 weighted by area (thesis eq. 6.2); lamina: A/12 (sum + s sᵀ)
+            // centroid (A + B + C) / 3 weighted by area (thesis eq. 6.2);
+            // second moment of a lamina: A/12 (sum + s sᵀ)
             m.accumulate(v, area / 3, area / 12);
         }
         return m;
@@ -211,7 +212,7 @@ public record MassProperties(
         double yz;
         double zx;
 
-        /** Adds w1 (a + b + c) to the first and w2 (a aᵀ + b bᵀ + c cᵀ + s sᵀ) to the second. */
+        /** Adds w1 s to the first moments, w2 (a aᵀ + b bᵀ + c cᵀ + s sᵀ) to the second. */
         void accumulate(double[] v, double w1, double w2) {
             double sx = v[0] + v[3] + v[6];
             double sy = v[1] + v[4] + v[7];

@@ -6,6 +6,7 @@ import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.SourceLocation;
@@ -13,7 +14,7 @@ import org.graspsim.core.SourceLocation;
 /** Reads mesh files by their extension, and writes OFF. */
 public final class MeshFiles {
     /** The extensions {@link #read} understands, lower case. */
-    public static final java.util.List<String> EXTENSIONS = java.util.List.of("obj", "iv", "off");
+    public static final List<String> EXTENSIONS = List.of("obj", "iv", "off");
 
     private MeshFiles() {}
 
@@ -36,7 +37,8 @@ public final class MeshFiles {
             case "iv" -> InventorReader.read(file);
             case "off" -> OffReader.read(file);
             default -> throw new InputFileException(SourceLocation.of(file),
-                    "unknown mesh file type " + (ext.isEmpty() ? "(no extension)" : "'." + ext + "'")
+                    "unknown mesh file type "
+                            + (ext.isEmpty() ? "(no extension)" : "'." + ext + "'")
                             + "; supported are .obj (Wavefront), .iv (Open Inventor ASCII) and"
                             + " .off (Object File Format)");
         };

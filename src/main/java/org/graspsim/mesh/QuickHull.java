@@ -185,7 +185,8 @@ final class QuickHull {
         }
         int axis = 0;
         for (int a = 1; a < 3; a++) {
-            if (p[3 * hi[a] + a] - p[3 * lo[a] + a] > p[3 * hi[axis] + axis] - p[3 * lo[axis] + axis]) {
+            double extent = p[3 * hi[a] + a] - p[3 * lo[a] + a];
+            if (extent > p[3 * hi[axis] + axis] - p[3 * lo[axis] + axis]) {
                 axis = a;
             }
         }

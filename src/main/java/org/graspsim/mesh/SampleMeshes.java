@@ -22,7 +22,8 @@ public final class SampleMeshes {
     public static void main(String[] args) {
         if (args.length < 1 || args.length > 3) {
             throw new IllegalArgumentException(
-                    "usage: SampleMeshes OUT.off [triangles (default 100000) [radius (default 5)]]");
+                    "usage: SampleMeshes OUT.off [triangles (default 100000)"
+                            + " [radius (default 5)]]");
         }
         int triangles = args.length > 1 ? Integer.parseInt(args[1]) : 100_000;
         double radius = args.length > 2 ? Double.parseDouble(args[2]) : 5;

@@ -28,7 +28,8 @@ public final class TriangleMesh {
      * Creates a mesh from flat arrays, copying them.
      *
      * @param xyz vertex coordinates x0 y0 z0 x1 ..., length a multiple of 3, all finite
-     * @param triangles vertex indices a0 b0 c0 a1 ..., length a multiple of 3, each in [0, vertices)
+     * @param triangles vertex indices a0 b0 c0 a1 ..., length a multiple of 3, each in
+     *     [0, vertices)
      * @return the mesh
      * @throws IllegalArgumentException on a bad length, a non-finite coordinate or a bad index
      */
