@@ -62,10 +62,41 @@ final class CheckCommand implements Callable<Integer> {
                     b.isStatic() ? "static" : String.format(Locale.ROOT, "%.1f g",
                             b.massProperties().mass()),
                     c.x(), c.y(), c.z(), connectors(w, b));
+            for (org.graspsim.physics.MeshInfo m : b.meshes()) {
+                out.printf(Locale.ROOT, "      mesh %s: %d vertices, %d triangles%s, %s%s%s%n",
+                        m.file(), m.vertices(), m.triangles(),
+                        m.degenerate() > 0 ? " (" + m.degenerate() + " degenerate dropped)" : "",
+                        m.collision().equals("hull") ? "convex hull of " + m.hullPoints()
+                                + " points" : m.collision(),
+                        m.chosenAutomatically() ? " (chosen by the convexity test)" : "",
+                        m.surfaceMethod() ? ", open mesh: mass properties by the surface method"
+                                : "");
+                m.warnings().forEach(pr -> out.println("      warning: " + pr));
+            }
         }
         if (!physics.joints().isEmpty()) {
             out.println("joints (limits in degrees or cm):");
         }
+        printJoints(out, physics);
+        printDevices(out, w);
+    }
+
+    private static void printDevices(PrintWriter out, AssembledWorld w) {
+        if (w.devices().isEmpty()) {
+            return;
+        }
+        out.println("devices:");
+        for (org.graspsim.world.DevicePlan d : w.devices()) {
+            java.util.List<String> refs = new java.util.ArrayList<>();
+            d.joints().forEach((k, v) -> refs.add(k + " " + v));
+            d.devices().forEach((k, v) -> refs.add(k + " " + v));
+            out.printf(Locale.ROOT, "  %-28s %-10s %-14s %s%n", d.name(),
+                    d.spec().kind().name().toLowerCase(Locale.ROOT), d.spec().type(),
+                    String.join(", ", refs));
+        }
+    }
+
+    private static void printJoints(PrintWriter out, PhysicsWorld physics) {
         for (PhysicsJoint j : physics.joints().values()) {
             JointPlan p = j.plan();
             Vec3 a = p.axis();

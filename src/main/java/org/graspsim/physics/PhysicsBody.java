@@ -18,13 +18,15 @@ public final class PhysicsBody {
     private final MassProperties mass;
     private final Pose bodyFrameInPrototype;
     private final boolean kinematic;
+    private final java.util.List<MeshInfo> meshes;
     private final Transform scratch = new Transform();
     private final Vector3f scratchVector = new Vector3f();
 
     PhysicsBody(BodyPlan plan, RigidBody rigidBody, MassProperties mass, Pose bodyFrameInPrototype,
-            boolean kinematic) {
+            boolean kinematic, java.util.List<MeshInfo> meshes) {
         this.plan = plan;
         this.kinematic = kinematic;
+        this.meshes = java.util.List.copyOf(meshes);
         this.rigidBody = rigidBody;
         this.mass = mass;
         this.bodyFrameInPrototype = bodyFrameInPrototype;
@@ -55,6 +57,15 @@ public final class PhysicsBody {
      */
     public boolean isStatic() {
         return plan.isStatic();
+    }
+
+    /**
+     * What was made of the body's mesh geometry blocks, in declaration order.
+     *
+     * @return one entry per mesh block, empty for bodies made of primitives only
+     */
+    public java.util.List<MeshInfo> meshes() {
+        return meshes;
     }
 
     /**

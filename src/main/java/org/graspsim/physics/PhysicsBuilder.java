@@ -59,6 +59,7 @@ public final class PhysicsBuilder {
     private final List<Problem> problems = new ArrayList<>();
     private java.util.Set<String> kinematicJoints = java.util.Set.of();
     private java.util.Set<String> kinematicBodies = java.util.Set.of();
+    private final MeshGeometry meshes = new MeshGeometry();
 
     private PhysicsBuilder(AssembledWorld world) {
         this.world = world;
@@ -79,6 +80,7 @@ public final class PhysicsBuilder {
         CollisionDispatcher[] dispatcher = new CollisionDispatcher[1];
         DiscreteDynamicsWorld dynamics =
                 PhysicsWorld.newDynamicsWorld(world.config().gravity(), dispatcher);
+        MeshShapes.registerGImpact(dispatcher[0]);
         kinematicJoints = kinematicJoints();
         kinematicBodies = kinematicBodies(kinematicJoints);
         Map<String, PhysicsBody> bodies = new LinkedHashMap<>();
@@ -153,13 +155,6 @@ public final class PhysicsBuilder {
 
     private PhysicsBody buildBody(BodyPlan plan) {
         List<GeometrySpec> geometries = plan.prototype().geometries();
-        for (GeometrySpec g : geometries) {
-            if (g.shape() instanceof Shape.Mesh) {
-                problems.add(new Problem(g.where(), "mesh geometry cannot be simulated yet in"
-                        + " this build; use box, sphere, cylinder or capsule"));
-                return null;
-            }
-        }
         boolean isStatic = plan.isStatic();
         boolean massless = geometries.stream().anyMatch(g -> !(g.mass() > 0));
         if (!isStatic && massless) {
@@ -168,26 +163,54 @@ public final class PhysicsBuilder {
                     + " give every <geometry> a <mass> in g, or make the prototype static"));
             return null;
         }
+        List<MassProperties.Part> parts = new ArrayList<>();
+        List<MeshGeometry.Prepared> prepared = new ArrayList<>();
+        List<MeshInfo> meshInfo = new ArrayList<>();
+        for (GeometrySpec g : geometries) {
+            if (g.shape() instanceof Shape.Mesh) {
+                MeshGeometry.Prepared p = prepareMesh(g, isStatic);
+                if (p == null) {
+                    return null;
+                }
+                prepared.add(p);
+                parts.add(p.part());
+                meshInfo.add(p.info());
+            } else {
+                prepared.add(null);
+                parts.add(MassProperties.Part.of(g.mass(), g.pose(), Vec3.ZERO,
+                        Mat3.diagonal(MassProperties.primitiveInertia(g.shape(), g.mass()))));
+            }
+        }
         MassProperties mass = massless
                 ? new MassProperties(0, Vec3.ZERO, Mat3.ZERO, Vec3.ZERO, Quat.IDENTITY)
-                : MassProperties.ofPrimitives(geometries);
+                : MassProperties.combine(parts);
         Pose frame;
         CollisionShape shape;
         Vec3 inertia;
-        if (geometries.size() == 1) {
+        if (geometries.size() == 1 && prepared.get(0) == null) {
+            // a single primitive: its own frame is principal
             GeometrySpec g = geometries.get(0);
             frame = g.pose();
             shape = primitive(g.shape());
             inertia = massless ? Vec3.ZERO : MassProperties.primitiveInertia(g.shape(), g.mass());
         } else {
             frame = massless ? Pose.IDENTITY : new Pose(mass.centreOfMass(), mass.principalFrame());
-            CompoundShape compound = new CompoundShape();
-            for (GeometrySpec g : geometries) {
-                compound.addChildShape(Converter.toBullet(frame.inverse().times(g.pose())),
-                        primitive(g.shape()));
-            }
-            shape = compound;
             inertia = mass.principalMoments();
+            if (geometries.size() == 1) {
+                // a single mesh: its points go straight into the body frame
+                shape = MeshGeometry.shape(prepared.get(0),
+                        geometries.get(0).pose().inverse().times(frame), isStatic);
+            } else {
+                CompoundShape compound = new CompoundShape();
+                for (int i = 0; i < geometries.size(); i++) {
+                    GeometrySpec g = geometries.get(i);
+                    CollisionShape child = prepared.get(i) == null ? primitive(g.shape())
+                            : MeshGeometry.shape(prepared.get(i), Pose.IDENTITY, isStatic);
+                    compound.addChildShape(Converter.toBullet(frame.inverse().times(g.pose())),
+                            child);
+                }
+                shape = compound;
+            }
         }
         Pose start = plan.pose().times(frame);
         boolean kinematic = kinematicBodies.contains(plan.name());
@@ -200,12 +223,28 @@ public final class PhysicsBuilder {
         RigidBody rb = new RigidBody(info);
         rb.setWorldTransform(Converter.toBullet(start));
         if (kinematic) {
-            rb.setCollisionFlags(rb.getCollisionFlags() | com.bulletphysics.collision.dispatch.CollisionFlags.KINEMATIC_OBJECT);
+            rb.setCollisionFlags(rb.getCollisionFlags()
+                    | com.bulletphysics.collision.dispatch.CollisionFlags.KINEMATIC_OBJECT);
             rb.setActivationState(CollisionObject.DISABLE_DEACTIVATION);
         }
-        PhysicsBody body = new PhysicsBody(plan, rb, mass, frame, kinematic);
+        PhysicsBody body = new PhysicsBody(plan, rb, mass, frame, kinematic, meshInfo);
         rb.setUserPointer(body);
         return body;
+    }
+
+    private MeshGeometry.Prepared prepareMesh(GeometrySpec g, boolean isStatic) {
+        try {
+            return meshes.prepare(g, isStatic);
+        } catch (InputFileException e) {
+            problems.add(new Problem(g.where(), "cannot use mesh file "
+                    + ((Shape.Mesh) g.shape()).file() + ":"));
+            problems.addAll(e.problems());
+            return null;
+        } catch (IllegalArgumentException e) {
+            problems.add(new Problem(g.where(), "mesh " + ((Shape.Mesh) g.shape()).file()
+                    + " cannot be used: " + e.getMessage()));
+            return null;
+        }
     }
 
     private static CollisionShape primitive(Shape s) {

@@ -13,6 +13,7 @@ import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.physics.MassProperties;
+import org.graspsim.physics.MeshInfo;
 import org.graspsim.physics.PhysicsBody;
 import org.graspsim.physics.PhysicsJoint;
 import org.graspsim.sim.Simulator;
@@ -29,6 +30,10 @@ import org.graspsim.world.JointType;
  *   <body name="cube" static="false" mass="20.0" x=".." y=".." z=".."
  *         qw=".." qx=".." qy=".." qz=".." comx=".." comy=".." comz=".."
  *         ixx=".." iyy=".." izz=".." vx=".." vy=".." vz=".." wx=".." wy=".." wz=".."/>
+ *   <body name="hand/ff/distal" ...>
+ *     <mesh file="distal.obj" vertices=".." triangles=".." degenerate="0" collision="hull"
+ *           auto="true" hullpoints="64" hulltolerance=".." method="solid"/>
+ *   </body>
  *   <joint name="hand/ff/J2" type="hinge" parent=".." child=".." angle=".." lower=".." upper=".."/>
  *   <sensor name="hand/ff/J2angle" type="jointangle" value=".."/>
  *   <controller name="hand/ff/J2pid" setpoint=".." output=".." enabled="true"/>
@@ -42,6 +47,10 @@ import org.graspsim.world.JointType;
  *   <li>ixx, iyy, izz: the principal moments of inertia about the centre of mass, g·cm², about
  *       the body frame's axes; for a single primitive the body frame is the primitive's own;
  *   <li>vx..vz: centre-of-mass velocity, cm/s; wx..wz: angular velocity, rad/s, world frame;
+ *   <li>mesh: the vertex and triangle counts, the degenerate triangles dropped, the collision
+ *       shape ("hull", "concave-gimpact" for dynamic, "concave-bvh" for static bodies), whether
+ *       {@code collision="auto"} chose it, the simplified hull's point count and tolerance (cm),
+ *       and whether the mass properties used the thesis's surface method (an open mesh);
  *   <li>joint angle: degrees for hinges, cm for sliders (0 for fixed and ball joints); lower and
  *       upper are the limits in the same unit, present only when the joint has limits;
  *   <li>sensor value: degrees, deg/s, cm, or N for tactile sensors (after conditioning); a
@@ -123,7 +132,11 @@ public final class StateReport {
         Vec3 v = b.linearVelocity();
         Vec3 omega = b.angularVelocity();
         w.writeCharacters("  ");
-        w.writeEmptyElement("body");
+        if (b.meshes().isEmpty()) {
+            w.writeEmptyElement("body");
+        } else {
+            w.writeStartElement("body");
+        }
         w.writeAttribute("name", b.name());
         w.writeAttribute("static", Boolean.toString(b.isStatic()));
         w.writeAttribute("mass", num(b.isStatic() ? 0 : m.mass()));
@@ -140,6 +153,23 @@ public final class StateReport {
         w.writeAttribute("wx", num(omega.x()));
         w.writeAttribute("wy", num(omega.y()));
         w.writeAttribute("wz", num(omega.z()));
+        if (!b.meshes().isEmpty()) {
+            for (MeshInfo mesh : b.meshes()) {
+                w.writeCharacters("\n    ");
+                w.writeEmptyElement("mesh");
+                w.writeAttribute("file", mesh.file().toString());
+                w.writeAttribute("vertices", Integer.toString(mesh.vertices()));
+                w.writeAttribute("triangles", Integer.toString(mesh.triangles()));
+                w.writeAttribute("degenerate", Integer.toString(mesh.degenerate()));
+                w.writeAttribute("collision", mesh.collision());
+                w.writeAttribute("auto", Boolean.toString(mesh.chosenAutomatically()));
+                w.writeAttribute("hullpoints", Integer.toString(mesh.hullPoints()));
+                w.writeAttribute("hulltolerance", num(mesh.hullTolerance()));
+                w.writeAttribute("method", mesh.surfaceMethod() ? "surface" : "solid");
+            }
+            w.writeCharacters("\n  ");
+            w.writeEndElement();
+        }
         w.writeCharacters("\n");
     }
 
