@@ -9,6 +9,10 @@ public interface Coupling {
      */
     String name();
 
-    /** Updates what the coupling imposes for the next step. */
-    void step();
+    /**
+     * Updates what the coupling imposes for the next step.
+     *
+     * @param dt the length of the next step, s (the joints' motion is predicted over it)
+     */
+    void step(double dt);
 }

@@ -231,6 +231,8 @@ final class DeviceFactory {
     // ---- controllers -------------------------------------------------------------------------
 
     private void controller(DevicePlan d, Params p) {
+        PidGains gains = gains(d, p);
+        PidSettings settings = settings(p);
         LiveSensor source = sensors.get(d.devices().get("sensor"));
         Actuator target = actuators.get(d.devices().get("actuator"));
         if (d.devices().get("sensor") == null || d.devices().get("actuator") == null) {
@@ -238,13 +240,11 @@ final class DeviceFactory {
                     + " actuator=\"...\" (names of devices in the same prototype)");
             return;
         }
-        if (source == null || target == null) {
+        if (source == null || target == null || gains == null || settings == null) {
             return; // their own errors were reported
         }
-        PidGains gains = gains(d, p);
-        PidSettings settings = settings(p);
         double setpoint = p.number("setpoint", source.value());
-        if (gains == null || settings == null || Double.isNaN(setpoint)) {
+        if (Double.isNaN(setpoint)) {
             return;
         }
         PidController pid = new PidController(gains, settings);

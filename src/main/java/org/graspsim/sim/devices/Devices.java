@@ -49,7 +49,7 @@ public final class Devices {
 
     private void control(double dt, int iterations) {
         for (Coupling c : couplings.values()) {
-            c.step();
+            c.step(dt);
         }
         for (ControllerBinding c : controllers.values()) {
             c.step(dt);

@@ -42,8 +42,10 @@ public final class RatioCouplingBinding implements Coupling, LiveSensor {
     }
 
     @Override
-    public void step() {
-        double want = Math.toRadians(ratio.slaveTarget(Math.toDegrees(master.angle())));
+    public void step(double dt) {
+        // the master's angle after the step, so that the band does not lag behind it
+        double predicted = master.angle() + master.angularVelocity() * dt;
+        double want = Math.toRadians(ratio.slaveTarget(Math.toDegrees(predicted)));
         double lo = Math.max(ownLower, want - tolerance);
         double hi = Math.min(ownUpper, want + tolerance);
         if (lo > hi) { // the wanted angle lies outside the slave's range: hold it at the end

@@ -78,8 +78,9 @@ public final class SumCoupling implements Coupling, LiveSensor {
     }
 
     @Override
-    public void step() {
-        double bound = Math.min(ownUpper, second.angle());
+    public void step(double dt) {
+        // where the second joint will be after the step, so that the bound does not lag
+        double bound = Math.min(ownUpper, second.angle() + second.angularVelocity() * dt);
         first.setLimits(Math.min(ownLower, bound), bound);
     }
 
