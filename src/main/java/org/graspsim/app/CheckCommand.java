@@ -63,14 +63,15 @@ final class CheckCommand implements Callable<Integer> {
                             b.massProperties().mass()),
                     c.x(), c.y(), c.z(), connectors(w, b));
             for (org.graspsim.physics.MeshInfo m : b.meshes()) {
-                out.printf(Locale.ROOT, "      mesh %s: %d vertices, %d triangles%s, %s%s%s%n",
+                out.printf(Locale.ROOT, "      mesh %s: %d vertices, %d triangles%s, %s%s%s"
+                        + " (read and prepared in %.3f s)%n",
                         m.file(), m.vertices(), m.triangles(),
                         m.degenerate() > 0 ? " (" + m.degenerate() + " degenerate dropped)" : "",
                         m.collision().equals("hull") ? "convex hull of " + m.hullPoints()
                                 + " points" : m.collision(),
                         m.chosenAutomatically() ? " (chosen by the convexity test)" : "",
                         m.surfaceMethod() ? ", open mesh: mass properties by the surface method"
-                                : "");
+                                : "", m.prepareSeconds());
                 m.warnings().forEach(pr -> out.println("      warning: " + pr));
             }
         }

@@ -35,6 +35,7 @@ final class MeshGeometry {
             Shape.Collision collision, MeshInfo info, java.util.List<Vec3> hull) {}
 
     Prepared prepare(GeometrySpec g, boolean isStatic) {
+        long start = System.nanoTime();
         Shape.Mesh m = (Shape.Mesh) g.shape();
         MeshLoad load = read(m.file());
         TriangleMesh mesh = load.mesh().scaled(m.scale());
@@ -57,7 +58,8 @@ final class MeshGeometry {
                 : isStatic ? "concave-bvh" : "concave-gimpact";
         MeshInfo info = new MeshInfo(m.file(), load.mesh().vertexCount(), mesh.triangleCount(),
                 load.degenerateTriangles(), kind, auto, hull.size(), tolerance,
-                mp.method() == org.graspsim.mesh.MassProperties.Method.SURFACE, load.warnings());
+                mp.method() == org.graspsim.mesh.MassProperties.Method.SURFACE, load.warnings(),
+                (System.nanoTime() - start) / 1e9);
         MassProperties.Part part = MassProperties.Part.of(g.mass(), g.pose(), centre, inertia);
         return new Prepared(mesh, part, centre, inertia, collision, info, hull);
     }

@@ -18,6 +18,7 @@ import org.graspsim.core.Problem;
  * @param surfaceMethod whether the mass properties come from the thesis's surface method (6.2)
  *     because the mesh is not closed
  * @param warnings the reader's warnings
+ * @param prepareSeconds wall time to read (or take from this build's cache) and prepare it, s
  */
 public record MeshInfo(
         Path file,
@@ -29,7 +30,8 @@ public record MeshInfo(
         int hullPoints,
         double hullTolerance,
         boolean surfaceMethod,
-        List<Problem> warnings) {
+        List<Problem> warnings,
+        double prepareSeconds) {
     /** Copies the list. */
     public MeshInfo {
         warnings = List.copyOf(warnings);
