@@ -175,6 +175,42 @@ class MeshBodiesTest {
     }
 
     @Test
+    void checkReportListsMeshCountsHullAndMethod() throws Exception {
+        write("cube.obj", CUBE_OBJ);
+        write("open.obj", CUBE_OBJ.replace("f 3 4 8 7\n", ""));
+        Path world = write("w.xml", """
+                <world>
+                  <prototype name="c">
+                    <geometry type="mesh"><file>cube.obj</file><mass>10</mass></geometry>
+                    <geometry type="mesh" collision="concave"><file>open.obj</file><mass>5</mass>
+                      <position>3 0 0</position></geometry>
+                  </prototype>
+                  <instance name="c" prototype="c"/>
+                </world>
+                """);
+        Path report = dir.resolve("r.xml");
+        int code = org.graspsim.app.Main.execute(new String[] {"check", world.toString(),
+            "--report", report.toString()}, new java.io.PrintWriter(new java.io.StringWriter()),
+                new java.io.PrintWriter(new java.io.StringWriter()));
+        assertEquals(0, code);
+        org.w3c.dom.NodeList meshes = javax.xml.parsers.DocumentBuilderFactory.newInstance()
+                .newDocumentBuilder().parse(report.toFile()).getElementsByTagName("mesh");
+        assertEquals(2, meshes.getLength());
+        org.w3c.dom.Element hull = (org.w3c.dom.Element) meshes.item(0);
+        assertEquals("8", hull.getAttribute("vertices"));
+        assertEquals("12", hull.getAttribute("triangles"));
+        assertEquals("hull", hull.getAttribute("collision"));
+        assertEquals("8", hull.getAttribute("hullpoints"));
+        assertEquals("solid", hull.getAttribute("method"));
+        org.w3c.dom.Element open = (org.w3c.dom.Element) meshes.item(1);
+        assertEquals("10", open.getAttribute("triangles"));
+        assertEquals("concave-gimpact", open.getAttribute("collision"));
+        assertEquals("false", open.getAttribute("auto"));
+        assertEquals("0", open.getAttribute("hullpoints"));
+        assertEquals("surface", open.getAttribute("method"));
+    }
+
+    @Test
     void explicitCentreOfMassOverridesTheComputedOne() throws IOException {
         write("cube.obj", CUBE_OBJ);
         Path world = write("w.xml", """
