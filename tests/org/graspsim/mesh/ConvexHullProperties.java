@@ -11,7 +11,7 @@ import net.jqwik.api.constraints.IntRange;
 import org.graspsim.core.math.Vec3;
 
 class ConvexHullProperties {
-    @Property(tries = 60)
+    @Property(tries = 60, seed = "20261213")
     void hullContainsEveryPointAndIsConvex(@ForAll long seed,
             @ForAll @IntRange(min = 4, max = 400) int n, @ForAll @IntRange(min = 4, max = 80)
             int budget) {

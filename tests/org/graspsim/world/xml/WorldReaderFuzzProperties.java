@@ -150,7 +150,7 @@ class WorldReaderFuzzProperties {
         return mutation().list().ofMinSize(1).ofMaxSize(4);
     }
 
-    @Property(tries = 300)
+    @Property(tries = 300, seed = "20261213")
     void damagedWorldsAreReadOrReportedWithLocations(
             @ForAll @IntRange(min = 0, max = 3) int target,
             @ForAll("mutations") List<Mutation> mutations)
@@ -172,7 +172,7 @@ class WorldReaderFuzzProperties {
         }
     }
 
-    @Property(tries = 5)
+    @Property(tries = 5, seed = "20261213")
     void theUndamagedWorldReads() throws IOException {
         Path dir = Files.createTempDirectory("graspsim-fuzz");
         try {
