@@ -77,6 +77,20 @@ class PhysicsClosedFormTest {
         assertEquals(-2.0, later.z(), 0.05);
     }
 
+    @Test
+    void fingerScaleBoxRestsWithoutAVisibleGap() {
+        // a 1 cm, 2 g box, the size of a finger link, on the table
+        Prototype small = body("small", List.of(box(1, 1, 1, 2, Pose.IDENTITY)), false, List.of(),
+                null);
+        Simulator sim = simulator(TestWorlds.world().timestep(DT).prototype(table())
+                .prototype(small)
+                .instance(at("table", "table", pose(0, 70, 0)))
+                .instance(at("small", "small", pose(0, 72.6, 0))).assemble());
+        sim.step(2.0);
+        double y = sim.physics().body("small").orElseThrow().pose().position().y();
+        assertEquals(72.5, y, 0.05, "within 0.5 mm of resting on the surface");
+    }
+
     /** A rod hanging from a static pivot by a hinge about z. */
     private static AssembledWorld pendulum(double lengthCm, double startDegrees, Limit limit) {
         Prototype pivot = body("pivot", List.of(box(2, 2, 2, 0, Pose.IDENTITY)), true,

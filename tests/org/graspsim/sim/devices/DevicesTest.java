@@ -238,6 +238,56 @@ class DevicesTest {
         assertTrue(j.isKinematic() && j.child().isKinematic());
     }
 
+    @Test
+    void sliderFollowsItsKinematicMotorAndItsSensorReadsCentimetres() throws IOException {
+        SimulatedWorld w = load("""
+                <world>
+                  <config><gravity>0 0 0</gravity></config>
+                  <prototype name="rail" static="true">
+                    <geometry type="box"><size>30 1 1</size></geometry>
+                    <connector type="slider" name="c0"><axis>1 0 0</axis><limit>-10 10</limit></connector>
+                  </prototype>
+                  <prototype name="carriage">
+                    <geometry type="box"><size>2 2 2</size><mass>50</mass><position>0 1.5 0</position></geometry>
+                    <baseconnector type="slider"><axis>1 0 0</axis></baseconnector>
+                    <sensor type="sliderposition" name="x" connector="base"/>
+                    <actuator type="kinematicmotor" name="drive" connector="base">
+                      <maxvelocity>10</maxvelocity><maxacceleration>20</maxacceleration></actuator>
+                  </prototype>
+                  <instance name="rail" prototype="rail"/>
+                  <instance name="car" prototype="carriage"><connectTo>rail</connectTo></instance>
+                </world>
+                """);
+        w.devices().actuators().get("car/drive").setCommand(7.5);
+        w.simulator().step(2.0);
+        assertEquals(7.5, w.devices().sensor("car/x").orElseThrow().value(), 1e-4);
+        assertEquals(7.5, w.physics().body("car").orElseThrow().pose().position().x(), 1e-4);
+        w.devices().actuators().get("car/drive").setCommand(50); // clamped to the limit
+        w.simulator().step(3.0);
+        assertEquals(10, w.devices().sensor("car/x").orElseThrow().value(), 1e-4);
+    }
+
+    @Test
+    void reportListsSensorsAndControllers() throws Exception {
+        SimulatedWorld w = arm("0 -981 0", SERVO.formatted("0.5", "360"));
+        w.simulator().step(0.5);
+        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+        org.graspsim.record.StateReport.write(w, "arm.xml", out);
+        org.w3c.dom.Document doc = javax.xml.parsers.DocumentBuilderFactory.newInstance()
+                .newDocumentBuilder().parse(new java.io.ByteArrayInputStream(out.toByteArray()));
+        org.w3c.dom.Element sensor = (org.w3c.dom.Element) doc.getElementsByTagName("sensor").item(0);
+        assertEquals("link/angle", sensor.getAttribute("name"));
+        assertEquals("jointangle", sensor.getAttribute("type"));
+        assertEquals(w.devices().sensor("link/angle").orElseThrow().value(),
+                Double.parseDouble(sensor.getAttribute("value")));
+        org.w3c.dom.Element pid = (org.w3c.dom.Element) doc.getElementsByTagName("controller").item(0);
+        assertEquals("link/pid", pid.getAttribute("name"));
+        assertEquals("30.0", pid.getAttribute("setpoint"));
+        assertEquals("true", pid.getAttribute("enabled"));
+        assertEquals(w.devices().controllers().get("link/pid").value(),
+                Double.parseDouble(pid.getAttribute("output")));
+    }
+
     // ---- couplings -------------------------------------------------------------------------------
 
     /** base → l2 (joint J2) → l1 (joint J1), each 4 cm along +x, both with PID servos. */
