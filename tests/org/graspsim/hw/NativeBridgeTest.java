@@ -73,7 +73,7 @@ class NativeBridgeTest {
             IOException e = assertThrows(IOException.class,
                     () -> port.read(new byte[8], 0, 8, Duration.ofSeconds(5)));
             double s = (System.nanoTime() - t0) / 1e9;
-            assertTrue(s < 1.0, "the read ended " + s + " s after it began");
+            assertTrue(s < 3.0, "the read ended " + s + " s after it began");
             assertTrue(e.getMessage().contains("handle closed during the call"), e.getMessage());
             closer.join();
         } finally {

@@ -75,14 +75,40 @@ class ShadowHandLinkTest {
         start(transport, Duration.ofSeconds(3));
         assertEquals(SrsimMessage.Heartbeat.RUN, link.lastHeartbeat().state());
         awaitState(link, SrsimJoint.FFJ3, 0.0, 0.01, Duration.ofSeconds(2));
-        long t0 = System.nanoTime();
         link.setTarget(SrsimJoint.FFJ3, 60.0);
-        // first order: after one time constant the joint has covered 1 - 1/e = 63 %
-        JointState mid = awaitState(link, SrsimJoint.FFJ3, 60.0 * (1 - Math.exp(-1)), 6.0,
-                Duration.ofSeconds(2));
-        double t = (System.nanoTime() - t0) / 1e9;
-        assertTrue(t > 0.3 * TAU && t < 4 * TAU, "63 % reached after " + t + " s, tau " + TAU);
-        assertEquals(60.0, mid.targetDegrees(), 1e-9, "target echo");
+        // sample the published states until the joint arrives; the emulator's own time is the
+        // state sequence number at --state-hz 50, so no wall-clock timing enters the checks
+        java.util.List<JointState> seen = new java.util.ArrayList<>();
+        long deadline = System.nanoTime() + Duration.ofSeconds(5).toNanos();
+        JointState last = null;
+        while (System.nanoTime() < deadline) {
+            JointState s = link.jointState(SrsimJoint.FFJ3).orElseThrow();
+            if (last == null || s.seq() != last.seq()) {
+                seen.add(s);
+                last = s;
+            }
+            if (Math.abs(s.measuredDegrees() - 60.0) <= 0.05) {
+                break;
+            }
+            Thread.sleep(2);
+        }
+        assertEquals(60.0, last.measuredDegrees(), 0.05, "arrived: " + seen);
+        assertEquals(60.0, last.targetDegrees(), 1e-9, "target echo");
+        java.util.List<JointState> moving = seen.stream()
+                .filter(s -> s.measuredDegrees() > 3 && s.measuredDegrees() < 57).toList();
+        assertTrue(moving.size() >= 2, "a first-order approach, not a jump: " + seen);
+        for (int i = 1; i < seen.size(); i++) {
+            assertTrue(seen.get(i).measuredDegrees() >= seen.get(i - 1).measuredDegrees() - 0.01,
+                    "no overshoot or return: " + seen);
+        }
+        // time constant from two samples in emulator time: theta = 60 (1 - exp(-t / tau))
+        JointState a = moving.get(0);
+        JointState b = moving.get(moving.size() - 1);
+        double dt = ((b.seq() - a.seq() + 256) % 256) / 50.0;
+        if (dt > 0) {
+            double tau = dt / Math.log((60 - a.measuredDegrees()) / (60 - b.measuredDegrees()));
+            assertTrue(tau > 0.5 * TAU && tau < 2 * TAU, "time constant " + tau + " s, emulator " + TAU);
+        }
         awaitState(link, SrsimJoint.FFJ3, 60.0, 0.05, Duration.ofSeconds(3));
         Thread.sleep(120);
         MusclePressure p = link.pressure(SrsimJoint.FFJ3).orElseThrow();

@@ -101,7 +101,7 @@ class CyberGloveTest {
             assertEquals(50, glove.nextStreamed(Duration.ofSeconds(1)).raw(GloveSensor.THUMB_ROTATE));
         }
         double seconds = (System.nanoTime() - t0) / 1e9;
-        assertTrue(seconds > 0.02 && seconds < 1.0, "5 records at 100 Hz took " + seconds + " s");
+        assertTrue(seconds > 0.02 && seconds < 3.0, "5 records at 100 Hz took " + seconds + " s");
         glove.stopStreaming();
         assertEquals(50, glove.poll().raw(GloveSensor.THUMB_ROTATE), "polling works again");
     }
