@@ -12,7 +12,7 @@ import picocli.CommandLine.Command;
 @Command(name = "graspsim", mixinStandardHelpOptions = true,
         versionProvider = Main.Version.class,
         description = "Physics-based simulator for grasping with multi-finger robot hands.",
-        subcommands = {CheckCommand.class, RunCommand.class, ImportMeshCommand.class,
+        subcommands = {CheckCommand.class, RunCommand.class, LogCommand.class, ImportMeshCommand.class,
             CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
     /** Exit code for success. */

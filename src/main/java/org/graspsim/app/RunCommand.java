@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.graspsim.record.Recorder;
 import org.graspsim.record.StateReport;
 import org.graspsim.sim.Simulator;
 import org.graspsim.sim.devices.SimulatedWorld;
@@ -36,6 +37,14 @@ final class RunCommand implements Callable<Integer> {
             description = "write the XML report of the final state")
     private Path report;
 
+    @Option(names = "--record", paramLabel = "LOG.xml",
+            description = "record the run into an XML simulation log, written as it runs")
+    private Path record;
+
+    @Option(names = "--every", paramLabel = "N", defaultValue = "1",
+            description = "with --record: record every Nth step (default 1)")
+    private int every;
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
@@ -61,8 +70,20 @@ final class RunCommand implements Callable<Integer> {
         if (iterations != null) {
             sim.setIterations(iterations);
         }
+        if (every < 1) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
+                    "--every must be >= 1, was " + every);
+        }
+        Recorder recorder = record == null ? null
+                : Recorder.start(sw, record, world.toString(), every);
         long start = System.nanoTime();
-        sim.step(duration);
+        try {
+            sim.step(duration);
+        } finally {
+            if (recorder != null) {
+                recorder.stop();
+            }
+        }
         double wall = (System.nanoTime() - start) / 1e9;
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "world %s: %d bodies, %d joints%n", world,
@@ -73,6 +94,9 @@ final class RunCommand implements Callable<Integer> {
                 wall, wall > 0 ? sim.steps() / wall : 0, wall > 0 ? sim.time() / wall : 0);
         out.printf(Locale.ROOT, "contacts at the end: %d points%n",
                 sim.physics().contactCount());
+        if (record != null) {
+            out.println("log written to " + record);
+        }
         if (report != null) {
             StateReport.write(sw, world.toString(), report);
             out.println("report written to " + report);

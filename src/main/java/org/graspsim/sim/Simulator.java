@@ -68,6 +68,16 @@ public final class Simulator {
     }
 
     /**
+     * Removes a listener (for example a recorder that stops).
+     *
+     * @param phase the phase it was added to
+     * @param listener the listener
+     */
+    public void removeListener(StepPhase phase, StepListener listener) {
+        listeners.get(phase).remove(listener);
+    }
+
+    /**
      * Advances simulated time by whole internal steps (thesis 4.3).
      *
      * @param seconds the time to advance, s (&ge; 0); a remainder shorter than one timestep is
@@ -101,8 +111,14 @@ public final class Simulator {
     }
 
     private void run(StepPhase phase) {
-        for (StepListener l : listeners.get(phase)) {
+        List<StepListener> list = listeners.get(phase);
+        // by index, so that a listener may remove itself (a recorder stopping on its own step)
+        for (int i = 0; i < list.size(); i++) {
+            StepListener l = list.get(i);
             l.onStep(this, timestep);
+            if (i < list.size() && list.get(i) != l) {
+                i--;
+            }
         }
     }
 
