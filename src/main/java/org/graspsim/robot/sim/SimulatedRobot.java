@@ -1,0 +1,577 @@
+package org.graspsim.robot.sim;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.ConcurrentLinkedQueue;
+import org.graspsim.control.J0Split;
+import org.graspsim.control.JointCoupling;
+import org.graspsim.control.PidController;
+import org.graspsim.control.PidGains;
+import org.graspsim.core.Checks;
+import org.graspsim.core.InputException;
+import org.graspsim.physics.PhysicsJoint;
+import org.graspsim.robot.Joint;
+import org.graspsim.robot.JointController;
+import org.graspsim.robot.PidFactors;
+import org.graspsim.robot.Robot;
+import org.graspsim.robot.RobotLinkException;
+import org.graspsim.robot.RobotUnavailableException;
+import org.graspsim.robot.Sensor;
+import org.graspsim.robot.StepClock;
+import org.graspsim.robot.TargetSensor;
+import org.graspsim.sim.StepPhase;
+import org.graspsim.sim.devices.Actuator;
+import org.graspsim.sim.devices.ControllerBinding;
+import org.graspsim.sim.devices.Coupling;
+import org.graspsim.sim.devices.LiveSensor;
+import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.sim.devices.SumCoupling;
+import org.graspsim.world.DevicePlan;
+import org.graspsim.world.JointType;
+import org.graspsim.world.Limit;
+
+/**
+ * The {@link Robot} interface over a simulated world (thesis 4.6): the joints and tactile
+ * sensors below one instance path, the robot root (e.g. {@code hand}).
+ *
+ * <p><b>Naming.</b> A robot joint's name is its joint path relative to the root with the slashes
+ * removed, upper-cased: {@code hand/ff/J3} → {@code FFJ3}, {@code hand/WRJ1} → {@code WRJ1}. A
+ * joint below the root is a robot joint when a PID controller drives a motor on it (its target is
+ * the controller's setpoint), when a kinematic motor moves it (its target is the motor's
+ * command), or when it is a sum coupling such as {@code hand/ff/J0} → {@code FFJ0} (its target is
+ * the coupling's target, split onto the J1 and J2 controllers; its angle is J1 + J2). Order:
+ * PID joints, then kinematic joints, then couplings, each in declaration order. Tactile sensors
+ * below the root are the robot's tactile sensors, named by finger: {@code hand/ff/distal/touch}
+ * → {@code FF_Touch} (first path segment upper-cased, then the sensor's own name capitalised); if
+ * two would share a name, both are named by their whole relative path ({@code FF_DISTAL_TOUCH}).
+ * Their values are newtons after the sensor's conditioning (tactile arrays: the sum of the
+ * taxels).
+ *
+ * <p><b>Threads.</b> The robot registers a {@link StepPhase#USER_HOOK} listener. In it, on the
+ * simulation thread, it applies the pending commands (targets from a mailbox where the latest
+ * value per joint wins, then controller settings in the order given) and publishes an immutable
+ * snapshot of every value; other threads read only that snapshot. Create the robot before the
+ * simulation thread starts stepping. Angles are the hinges' angles from the two bodies' frames
+ * (thesis 4.4.1), in degrees (a slider's position in cm). Not available here (thesis 4.6): the
+ * deadband and the muscle pressures.
+ */
+public final class SimulatedRobot implements Robot {
+    /** How long {@link #sleep} tolerates a simulation that does not advance, by default. */
+    public static final Duration DEFAULT_STALL_TIMEOUT = Duration.ofSeconds(10);
+
+    private enum Kind { PID, KINEMATIC, SUM }
+
+    /** What drives one robot joint in the simulation (touched on the simulation thread only). */
+    private record Drive(String name, String path, Kind kind, PhysicsJoint joint,
+            ControllerBinding binding, Actuator motor, SumCoupling sum, Limit limit) {}
+
+    /** The values of one step; arrays never change after publication. */
+    private record Snapshot(double time, double[] angles, double[] targets, boolean[] enabled,
+            PidFactors[] pid, double[] tactile) {}
+
+    private final String root;
+    private final String description;
+    private final List<Drive> drives;
+    private final List<LiveSensor> tactileDevices;
+    private final List<Joint> joints;
+    private final List<Sensor> tactiles;
+    private final Map<Integer, Double> pendingTargets = new ConcurrentHashMap<>();
+    private final ConcurrentLinkedQueue<Runnable> pendingSettings = new ConcurrentLinkedQueue<>();
+    private final StepClock clock;
+    private volatile Snapshot snapshot;
+    private volatile boolean closed;
+
+    private SimulatedRobot(SimulatedWorld world, String root, List<Drive> drives,
+            List<LiveSensor> tactileDevices, List<String> tactileNames, Duration stallTimeout) {
+        this.root = root;
+        this.drives = drives;
+        this.tactileDevices = tactileDevices;
+        this.description = "simulated robot '" + root + "' (" + drives.size() + " joints)";
+        this.clock = new StepClock(description, world.simulator().time(), stallTimeout);
+        List<Joint> js = new ArrayList<>();
+        for (int i = 0; i < drives.size(); i++) {
+            js.add(new SimJoint(i));
+        }
+        this.joints = List.copyOf(js);
+        List<Sensor> ts = new ArrayList<>();
+        for (int i = 0; i < tactileDevices.size(); i++) {
+            ts.add(new TactileView(i, tactileNames.get(i), tactileDevices.get(i).name()));
+        }
+        this.tactiles = List.copyOf(ts);
+        this.snapshot = capture(world.simulator().time());
+        world.simulator().addListener(StepPhase.USER_HOOK, (sim, dt) -> onStep(sim.time()));
+    }
+
+    /**
+     * Attaches a robot to a simulated world, with the default stall timeout.
+     *
+     * @param world the world, not yet stepping on another thread
+     * @param root the robot root instance path, e.g. "hand"
+     * @return the robot
+     * @throws InputException if nothing below the root is a robot joint, or two joints map to
+     *     one name
+     */
+    public static SimulatedRobot attach(SimulatedWorld world, String root) {
+        return attach(world, root, DEFAULT_STALL_TIMEOUT);
+    }
+
+    /**
+     * Attaches a robot to a simulated world.
+     *
+     * @param world the world, not yet stepping on another thread
+     * @param root the robot root instance path, e.g. "hand"
+     * @param stallTimeout how long {@link #sleep} waits for a simulation that does not advance
+     * @return the robot
+     * @throws InputException if nothing below the root is a robot joint, or two joints map to
+     *     one name
+     */
+    public static SimulatedRobot attach(SimulatedWorld world, String root, Duration stallTimeout) {
+        String prefix = root + "/";
+        List<Drive> drives = findDrives(world, root, prefix);
+        if (drives.isEmpty()) {
+            throw new InputException("no robot joints below '" + root + "' in "
+                    + world.world().description().file() + ": a joint is a robot joint when a"
+                    + " PID controller or a kinematic motor acts on it, or a sum coupling (J0)"
+                    + " joins two; roots with joints: " + rootsWithJoints(world));
+        }
+        List<LiveSensor> tactile = new ArrayList<>();
+        for (LiveSensor s : world.devices().sensors().values()) {
+            if (s.name().startsWith(prefix)
+                    && (s.type().equals("tactile") || s.type().equals("tactilearray"))) {
+                tactile.add(s);
+            }
+        }
+        List<String> names = tactileNames(tactile, prefix);
+        return new SimulatedRobot(world, root, drives, tactile, names, stallTimeout);
+    }
+
+    /**
+     * The robot joint name of a joint path.
+     *
+     * @param root the robot root, e.g. "hand"
+     * @param path a joint or coupling path below it, e.g. "hand/ff/J3"
+     * @return e.g. "FFJ3"
+     * @throws IllegalArgumentException if the path is not below the root
+     */
+    public static String robotName(String root, String path) {
+        if (!path.startsWith(root + "/")) {
+            throw new IllegalArgumentException("'" + path + "' is not below '" + root + "'");
+        }
+        return path.substring(root.length() + 1).replace("/", "").toUpperCase(Locale.ROOT);
+    }
+
+    private static List<Drive> findDrives(SimulatedWorld world, String root, String prefix) {
+        Map<String, Drive> byName = new LinkedHashMap<>();
+        List<String> clashes = new ArrayList<>();
+        java.util.Set<Actuator> driven = new java.util.HashSet<>();
+        for (ControllerBinding c : world.devices().controllers().values()) {
+            driven.add(c.target());
+            PhysicsJoint j = c.target().joint();
+            if (j.name().startsWith(prefix) && c.controller() instanceof PidController) {
+                add(byName, clashes, new Drive(robotName(root, j.name()), j.name(), Kind.PID, j, c,
+                        c.target(), null, limitOf(j)));
+            }
+        }
+        for (Actuator a : world.devices().actuators().values()) {
+            PhysicsJoint j = a.joint();
+            if (a.type().equals("kinematicmotor") && !driven.contains(a)
+                    && j.name().startsWith(prefix)) {
+                add(byName, clashes, new Drive(robotName(root, j.name()), j.name(),
+                        Kind.KINEMATIC, j, null, a, null, limitOf(j)));
+            }
+        }
+        Map<String, DevicePlan> plans = new HashMap<>();
+        for (DevicePlan d : world.world().devices()) {
+            plans.put(d.name(), d);
+        }
+        for (Coupling c : world.devices().couplings().values()) {
+            if (c instanceof SumCoupling s && s.name().startsWith(prefix)) {
+                DevicePlan p = plans.get(s.name());
+                PhysicsJoint first = world.physics().joint(p.joints().get("first")).orElseThrow();
+                PhysicsJoint second = world.physics().joint(p.joints().get("second"))
+                        .orElseThrow();
+                JointCoupling range = new JointCoupling(hingeLimit(first), hingeLimit(second),
+                        J0Split.EVEN);
+                add(byName, clashes, new Drive(robotName(root, s.name()), s.name(), Kind.SUM,
+                        null, null, null, s, new Limit(range.minJ0(), range.maxJ0())));
+            }
+        }
+        if (!clashes.isEmpty()) {
+            throw new InputException("robot joint names clash below '" + root + "': "
+                    + String.join("; ", clashes) + "; rename the joints so that each path"
+                    + " without '/' is unique");
+        }
+        return List.copyOf(byName.values());
+    }
+
+    private static void add(Map<String, Drive> byName, List<String> clashes, Drive d) {
+        Drive old = byName.get(d.name());
+        if (old == null) {
+            byName.put(d.name(), d);
+        } else if (!old.path().equals(d.path())) {
+            clashes.add(d.name() + " from both '" + old.path() + "' and '" + d.path() + "'");
+        }
+        // a second controller on the same joint: the first one declared is the robot's
+    }
+
+    private static Limit limitOf(PhysicsJoint j) {
+        return j.plan().limit().orElse(
+                new Limit(Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY));
+    }
+
+    /** As the sum coupling itself assumes for an unlimited hinge. */
+    private static Limit hingeLimit(PhysicsJoint j) {
+        return j.plan().limit().orElse(new Limit(-180, 180));
+    }
+
+    private static String rootsWithJoints(SimulatedWorld world) {
+        java.util.Set<String> roots = new java.util.TreeSet<>();
+        for (ControllerBinding c : world.devices().controllers().values()) {
+            String n = c.target().joint().name();
+            roots.add(n.contains("/") ? n.substring(0, n.indexOf('/')) : "(top level)");
+        }
+        return roots.isEmpty() ? "none (the world has no controllers)" : String.join(", ", roots);
+    }
+
+    private static List<String> tactileNames(List<LiveSensor> sensors, String prefix) {
+        List<String> shortNames = new ArrayList<>();
+        for (LiveSensor s : sensors) {
+            String rel = s.name().substring(prefix.length());
+            String[] parts = rel.split("/");
+            String last = parts[parts.length - 1];
+            shortNames.add(parts.length == 1 ? last : parts[0].toUpperCase(Locale.ROOT) + "_"
+                    + Character.toUpperCase(last.charAt(0)) + last.substring(1));
+        }
+        List<String> out = new ArrayList<>();
+        for (int i = 0; i < sensors.size(); i++) {
+            String n = shortNames.get(i);
+            boolean unique = Collections.frequency(shortNames, n) == 1;
+            out.add(unique ? n : sensors.get(i).name().substring(prefix.length())
+                    .replace('/', '_').toUpperCase(Locale.ROOT));
+        }
+        return out;
+    }
+
+    // ---- the simulation thread -----------------------------------------------------------
+
+    private void onStep(double time) {
+        if (closed) {
+            return;
+        }
+        for (Integer i : pendingTargets.keySet()) {
+            Double v = pendingTargets.remove(i);
+            if (v != null) {
+                applyTarget(drives.get(i), v);
+            }
+        }
+        Runnable r;
+        while ((r = pendingSettings.poll()) != null) {
+            r.run();
+        }
+        snapshot = capture(time);
+        clock.publish(time);
+    }
+
+    private static void applyTarget(Drive d, double degrees) {
+        switch (d.kind()) {
+            case PID -> d.binding().controller().setSetpoint(clampTo(degrees, d.limit()));
+            case KINEMATIC -> d.motor().setCommand(degrees);
+            case SUM -> d.sum().setTarget(degrees);
+        }
+    }
+
+    private static double clampTo(double v, Limit l) {
+        return Math.max(l.lower(), Math.min(l.upper(), v));
+    }
+
+    private Snapshot capture(double time) {
+        int n = drives.size();
+        double[] angles = new double[n];
+        double[] targets = new double[n];
+        boolean[] enabled = new boolean[n];
+        PidFactors[] pid = new PidFactors[n];
+        for (int i = 0; i < n; i++) {
+            Drive d = drives.get(i);
+            switch (d.kind()) {
+                case PID -> {
+                    PidController c = (PidController) d.binding().controller();
+                    angles[i] = jointValue(d.joint());
+                    targets[i] = c.setpoint();
+                    enabled[i] = c.enabled();
+                    PidGains g = c.gains();
+                    pid[i] = new PidFactors(g.kp(), g.ki(), g.kd());
+                }
+                case KINEMATIC -> {
+                    angles[i] = jointValue(d.joint());
+                    targets[i] = d.motor().command();
+                }
+                case SUM -> {
+                    angles[i] = d.sum().value();
+                    targets[i] = d.sum().target();
+                }
+            }
+        }
+        double[] tactile = new double[tactileDevices.size()];
+        for (int i = 0; i < tactile.length; i++) {
+            tactile[i] = tactileDevices.get(i).value();
+        }
+        return new Snapshot(time, angles, targets, enabled, pid, tactile);
+    }
+
+    private static double jointValue(PhysicsJoint j) {
+        return j.type() == JointType.SLIDER ? j.position() : Math.toDegrees(j.angle());
+    }
+
+    // ---- any thread ----------------------------------------------------------------------
+
+    /**
+     * The robot root.
+     *
+     * @return e.g. "hand"
+     */
+    public String root() {
+        return root;
+    }
+
+    /**
+     * The world path of a robot joint.
+     *
+     * @param name e.g. "FFJ3"
+     * @return e.g. "hand/ff/J3"
+     */
+    public Optional<String> pathOf(String name) {
+        return drives.stream().filter(d -> d.name().equals(name)).map(Drive::path).findFirst();
+    }
+
+    @Override
+    public String description() {
+        return description;
+    }
+
+    @Override
+    public List<Joint> joints() {
+        return joints;
+    }
+
+    @Override
+    public List<Sensor> tactileSensors() {
+        return tactiles;
+    }
+
+    @Override
+    public double time() {
+        return snapshot.time();
+    }
+
+    @Override
+    public void sleep(double seconds) throws InterruptedException {
+        Checks.nonNegative(seconds, "seconds");
+        checkHealthy();
+        clock.awaitTime(clock.time() + seconds);
+    }
+
+    @Override
+    public void checkHealthy() {
+        if (closed) {
+            throw new RobotLinkException(description + " is closed", null);
+        }
+    }
+
+    @Override
+    public void close() {
+        closed = true;
+        clock.close();
+    }
+
+    private final class SimJoint implements Joint {
+        private final int index;
+        private final Drive drive;
+        private final Sensor angle;
+        private final TargetSensor target;
+        private final Optional<JointController> controller;
+
+        SimJoint(int index) {
+            this.index = index;
+            this.drive = drives.get(index);
+            String unit = drive.joint() != null && drive.joint().type() == JointType.SLIDER
+                    ? "cm" : "deg";
+            this.angle = new Value(drive.name() + " angle", drive.path(), unit,
+                    () -> snapshot.angles()[index]);
+            this.target = new Target();
+            this.controller = drive.kind() == Kind.PID ? Optional.of(new SimController())
+                    : Optional.empty();
+        }
+
+        @Override
+        public String name() {
+            return drive.name();
+        }
+
+        @Override
+        public Limit limits() {
+            return drive.limit();
+        }
+
+        @Override
+        public Sensor angle() {
+            return angle;
+        }
+
+        @Override
+        public TargetSensor target() {
+            return target;
+        }
+
+        @Override
+        public Optional<Sensor> flexorPressure() {
+            return Optional.empty();
+        }
+
+        @Override
+        public Optional<Sensor> extensorPressure() {
+            return Optional.empty();
+        }
+
+        @Override
+        public Optional<JointController> controller() {
+            return controller;
+        }
+
+        @Override
+        public String toString() {
+            return drive.name() + " (" + drive.path() + ")";
+        }
+
+        private final class Target implements TargetSensor {
+            @Override
+            public String name() {
+                return drive.name() + " target";
+            }
+
+            @Override
+            public String source() {
+                return switch (drive.kind()) {
+                    case PID -> drive.binding().name() + " setpoint";
+                    case KINEMATIC -> drive.motor().name() + " command";
+                    case SUM -> drive.sum().name() + " target";
+                };
+            }
+
+            @Override
+            public String unit() {
+                return angle.unit();
+            }
+
+            @Override
+            public double value() {
+                return snapshot.targets()[index];
+            }
+
+            @Override
+            public void set(double degrees) {
+                Checks.finite(degrees, drive.name() + " target");
+                checkHealthy();
+                pendingTargets.put(index, degrees);
+            }
+        }
+
+        private final class SimController implements JointController {
+            @Override
+            public boolean supports(Feature feature) {
+                return feature != Feature.DEADBAND;
+            }
+
+            @Override
+            public boolean isEnabled() {
+                return snapshot.enabled()[index];
+            }
+
+            @Override
+            public void setEnabled(boolean enabled) {
+                checkHealthy();
+                pendingSettings.add(() -> controllerOf().setEnabled(enabled));
+            }
+
+            @Override
+            public PidFactors pid() {
+                return snapshot.pid()[index];
+            }
+
+            @Override
+            public void setPid(PidFactors f) {
+                PidGains gains = PidGains.ofKpKiKd(f.p(), f.i(), f.d());
+                checkHealthy();
+                pendingSettings.add(() -> controllerOf().setGains(gains));
+            }
+
+            private PidController controllerOf() {
+                return (PidController) drive.binding().controller();
+            }
+
+            @Override
+            public double deadband() {
+                throw unavailable();
+            }
+
+            @Override
+            public void setDeadband(double degrees) {
+                throw unavailable();
+            }
+
+            private RobotUnavailableException unavailable() {
+                return new RobotUnavailableException("the deadband of " + drive.name()
+                        + " is not available on the simulator (thesis 4.6); it offers enable"
+                        + " and the PID factors");
+            }
+        }
+    }
+
+    /** A read-only view of one snapshot value. */
+    private record Value(String name, String source, String unit,
+            java.util.function.DoubleSupplier reader) implements Sensor {
+        @Override
+        public double value() {
+            return reader.getAsDouble();
+        }
+    }
+
+    private final class TactileView implements Sensor {
+        private final int index;
+        private final String name;
+        private final String device;
+
+        TactileView(int index, String name, String device) {
+            this.index = index;
+            this.name = name;
+            this.device = device;
+        }
+
+        @Override
+        public String name() {
+            return name;
+        }
+
+        @Override
+        public String source() {
+            return device;
+        }
+
+        @Override
+        public String unit() {
+            return "N";
+        }
+
+        @Override
+        public double value() {
+            return snapshot.tactile()[index];
+        }
+    }
+}
