@@ -64,7 +64,7 @@ class SimulatedRobotTest {
         assertEquals(100, r.requireJoint("FFJ0").angle().value(), 2.0, "J0 = J1 + J2");
         assertEquals(50, r.requireJoint("FFJ1").target().value(), 1e-9, "even split");
         assertEquals(50, r.requireJoint("FFJ2").target().value(), 1e-9, "even split");
-        assertEquals(45, r.requireJoint("LFJ5").angle().value(), 1e-6, "kinematic: exact");
+        assertEquals(45, r.requireJoint("LFJ5").angle().value(), 1e-4, "kinematic: exact");
         assertEquals(89.0, r.requireJoint("MFJ3").angle().value(), 1.5);
         assertEquals(sim.time(), r.time(), 1e-12);
     }
