@@ -1,0 +1,7 @@
+/**
+ * The one robot interface of the thesis (4.1.6, 4.6, fig. 4.5): {@link org.graspsim.robot.Robot}
+ * with its joints, sensors and controllers, the factory {@link org.graspsim.robot.Robots} and the
+ * exceptions. Implementations: {@code .sim} (the simulator), {@code .mock} (a test model), {@code
+ * .real} (the hand over SRSIM-CAN).
+ */
+package org.graspsim.robot;

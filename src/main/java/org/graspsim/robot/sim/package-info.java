@@ -1,0 +1,2 @@
+/** The {@link org.graspsim.robot.Robot} interface over a simulated world, and a paced runner. */
+package org.graspsim.robot.sim;
