@@ -109,7 +109,9 @@ class CloseHandProgramTest {
             });
             killer.start();
             RobotLinkException e = assertThrows(RobotLinkException.class, p::run);
-            assertTrue(e.getMessage().contains("the hand detached"), e.getMessage());
+            // the reader thread or a write may notice first
+            assertTrue(e.getMessage().contains("the hand detached")
+                    || e.getMessage().contains("peer closed"), e.getMessage());
             killer.join();
         } catch (RobotLinkException closing) {
             // closing a link whose peer died may fail too; the JVM goes on

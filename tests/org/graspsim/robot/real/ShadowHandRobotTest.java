@@ -168,7 +168,9 @@ class ShadowHandRobotTest {
                 Thread.sleep(5);
             }
         });
-        assertTrue(e.getMessage().contains("the hand detached"), e.getMessage());
+        // the reader thread or a write may notice first
+        assertTrue(e.getMessage().contains("the hand detached")
+                || e.getMessage().contains("peer closed"), e.getMessage());
     }
 
     @Test
