@@ -96,6 +96,7 @@ public final class LogReader {
         private final List<String> bodies = new ArrayList<>();
         private final List<LogChannels.Sensor> sensors = new ArrayList<>();
         private final List<String> controllers = new ArrayList<>();
+        private final List<LogChannels.Target> targets = new ArrayList<>();
         private long count;
         private double first = Double.NaN;
         private double last = Double.NaN;
@@ -157,7 +158,7 @@ public final class LogReader {
 
         private Summary summary(boolean complete, String end) {
             return new Summary(file, world, timestep, every,
-                    new LogChannels(bodies, sensors, controllers), count, first, last,
+                    new LogChannels(bodies, sensors, controllers, targets), count, first, last,
                     complete, end);
         }
 
@@ -186,6 +187,8 @@ public final class LogReader {
                     case "sensor" -> sensors.add(new LogChannels.Sensor(attr("name"),
                             attr("type"), (int) number(attr("size"))));
                     case "controller" -> controllers.add(attr("name"));
+                    case "target" -> targets.add(new LogChannels.Target(attr("joint"),
+                            attr("source")));
                     default -> throw error("unexpected <" + x.getLocalName() + "> in <channels>");
                 }
             }
@@ -198,13 +201,17 @@ public final class LogReader {
             double[][] s = new double[sensors.size()][];
             LogStep.ControllerState[] c = new LogStep.ControllerState[controllers.size()];
             List<LogStep.ContactRecord> k = new ArrayList<>();
+            double[] tg = targets.isEmpty() ? new double[0] : null;
             while (x.hasNext()) {
                 int ev = x.next();
                 if (ev == XMLStreamConstants.END_ELEMENT && x.getLocalName().equals("step")) {
                     checkFilled(b, "body");
                     checkFilled(s, "sensor");
                     checkFilled(c, "controller");
-                    return new LogStep(n, t, List.of(b), List.of(s), List.of(c), k);
+                    if (tg == null) {
+                        throw error("<step> lacks its joint targets <t>");
+                    }
+                    return new LogStep(n, t, List.of(b), List.of(s), List.of(c), k, tg);
                 }
                 if (ev != XMLStreamConstants.START_ELEMENT) {
                     continue;
@@ -216,6 +223,7 @@ public final class LogReader {
                     case "c" -> c[index(c.length)] = new LogStep.ControllerState(
                             number(attr("sp")), number(attr("out")),
                             Boolean.parseBoolean(attr("en")));
+                    case "t" -> tg = numbers(attr("v"), targets.size());
                     case "k" -> k.add(new LogStep.ContactRecord(body(attr("a")), body(attr("b")),
                             vec(attr("p")), vec(attr("n")), number(attr("imp"))));
                     default -> throw error("unexpected <" + x.getLocalName() + "> in <step>");

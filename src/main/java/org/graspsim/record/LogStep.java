@@ -14,10 +14,11 @@ import org.graspsim.core.math.Vec3;
  * @param sensors sensor values, in channel order (degrees, deg/s, cm or N, as the sensor)
  * @param controllers controller states, in channel order
  * @param contacts the contact points of the step
+ * @param targets the joint targets, in channel order (degrees, or cm for sliders)
  */
 public record LogStep(
         long step, double time, List<BodyState> bodies, List<double[]> sensors,
-        List<ControllerState> controllers, List<ContactRecord> contacts) {
+        List<ControllerState> controllers, List<ContactRecord> contacts, double[] targets) {
     /** Copies the lists. */
     public LogStep {
         bodies = List.copyOf(bodies);

@@ -94,6 +94,13 @@ public final class LogWriter implements AutoCloseable {
             xml.writeAttribute("index", Integer.toString(i));
             xml.writeAttribute("name", c.controllers().get(i));
         }
+        for (int i = 0; i < c.targets().size(); i++) {
+            xml.writeCharacters("\n  ");
+            xml.writeEmptyElement("target");
+            xml.writeAttribute("index", Integer.toString(i));
+            xml.writeAttribute("joint", c.targets().get(i).joint());
+            xml.writeAttribute("source", c.targets().get(i).source());
+        }
         xml.writeCharacters("\n");
         xml.writeEndElement();
         xml.writeCharacters("\n");
@@ -134,6 +141,11 @@ public final class LogWriter implements AutoCloseable {
                 xml.writeAttribute("sp", Double.toString(c.setpoint()));
                 xml.writeAttribute("out", Double.toString(c.output()));
                 xml.writeAttribute("en", Boolean.toString(c.enabled()));
+            }
+            if (s.targets().length > 0) {
+                xml.writeCharacters("\n ");
+                xml.writeEmptyElement("t");
+                xml.writeAttribute("v", values(s.targets()));
             }
             for (LogStep.ContactRecord k : s.contacts()) {
                 xml.writeCharacters("\n ");

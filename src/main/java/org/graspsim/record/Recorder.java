@@ -31,6 +31,7 @@ public final class Recorder implements StepListener, AutoCloseable {
     private final Map<String, Integer> bodyIndex = new HashMap<>();
     private final List<LiveSensor> sensors = new ArrayList<>();
     private final List<ControllerBinding> controllers;
+    private final List<org.graspsim.sim.devices.Actuator> kinematic = new ArrayList<>();
     private boolean active = true;
 
     private Recorder(SimulatedWorld world, Path file, String worldName, int every) {
@@ -46,10 +47,22 @@ public final class Recorder implements StepListener, AutoCloseable {
             }
         }
         this.controllers = List.copyOf(world.devices().controllers().values());
+        List<LogChannels.Target> targets = new ArrayList<>();
+        for (ControllerBinding c : controllers) {
+            targets.add(new LogChannels.Target(c.target().joint().name(), c.name()));
+        }
+        java.util.Set<org.graspsim.sim.devices.Actuator> controlled = new java.util.HashSet<>();
+        controllers.forEach(c -> controlled.add(c.target()));
+        for (org.graspsim.sim.devices.Actuator a : world.devices().actuators().values()) {
+            if (a.type().equals("kinematicmotor") && !controlled.contains(a)) {
+                kinematic.add(a);
+                targets.add(new LogChannels.Target(a.joint().name(), a.name()));
+            }
+        }
         LogChannels channels = new LogChannels(bodies.stream().map(PhysicsBody::name).toList(),
                 sensors.stream().map(s -> new LogChannels.Sensor(s.name(), s.type(),
                         s.values().length)).toList(),
-                controllers.stream().map(ControllerBinding::name).toList());
+                controllers.stream().map(ControllerBinding::name).toList(), targets);
         this.writer = LogWriter.create(file, worldName, world.simulator().timestep(), every,
                 channels, 1);
     }
@@ -101,7 +114,14 @@ public final class Recorder implements StepListener, AutoCloseable {
                     bodyIndex.get(contact.bodyB()), contact.positionOnB(), contact.normalOnB(),
                     contact.impulse()));
         }
-        return new LogStep(sim.steps(), sim.time(), b, s, c, k);
+        double[] t = new double[controllers.size() + kinematic.size()];
+        for (int i = 0; i < controllers.size(); i++) {
+            t[i] = controllers.get(i).controller().setpoint();
+        }
+        for (int i = 0; i < kinematic.size(); i++) {
+            t[controllers.size() + i] = kinematic.get(i).command();
+        }
+        return new LogStep(sim.steps(), sim.time(), b, s, c, k, t);
     }
 
     /** Stops recording and completes the log. */
