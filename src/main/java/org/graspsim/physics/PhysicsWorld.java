@@ -34,6 +34,8 @@ public final class PhysicsWorld {
     private final List<PhysicsJoint> kinematicOrder;
     private volatile Thread owner;
     private int iterations;
+    /** wall time spent inside JBullet's stepSimulation, ns (for the benchmark's overhead) */
+    private long bulletNanos;
 
     PhysicsWorld(DiscreteDynamicsWorld dynamics, CollisionDispatcher dispatcher,
             Map<String, PhysicsBody> bodies, Map<String, PhysicsJoint> joints, int iterations) {
@@ -74,7 +76,9 @@ public final class PhysicsWorld {
         for (PhysicsJoint j : kinematicOrder) {
             j.child().moveKinematic(j.kinematicChildPose());
         }
+        long t0 = System.nanoTime();
         dynamics.stepSimulation((float) dt, 0);
+        bulletNanos += System.nanoTime() - t0;
         for (PhysicsJoint j : joints.values()) {
             j.update();
         }
@@ -109,6 +113,25 @@ public final class PhysicsWorld {
             }
         }
         return List.copyOf(order);
+    }
+
+    /**
+     * Wall time spent inside JBullet's own stepping since the world was built.
+     *
+     * @return ns
+     */
+    public long bulletNanos() {
+        return bulletNanos;
+    }
+
+    /**
+     * Steps JBullet alone, without our joint bookkeeping (the benchmark's baseline).
+     *
+     * @param dt s
+     */
+    public void stepBare(double dt) {
+        checkThread();
+        dynamics.stepSimulation((float) dt, 0);
     }
 
     /**
