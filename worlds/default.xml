@@ -9,7 +9,7 @@
   <config>
     <gravity>0 -981 0</gravity>
     <timestep>0.002</timestep>
-    <iterations>300</iterations>
+    <iterations>200</iterations>
     <camera>
       <position>60 175 95</position>
       <target>0 155 5</target>

@@ -3,7 +3,7 @@
      (thesis 6.1.2). Frame as in hand.xml: +y distal, +x towards the thumb side, the palm side
      is +z; flexion is positive about +x (URDF axis (1,0,0)).
 
-     The finger's own body is the knuckle (URDF "ffknuckle", 8 g) between J4 and J3, which sit
+     The finger's own body is the knuckle (URDF "ffknuckle", 8 g; here 20 g, see hand.xml MASSES) between J4 and J3, which sit
      at the same point, its origin. J4 itself is made where the finger is connected (on the
      palm or, for LF, the metacarpal), whose connector gives the J4 axis and limits; its devices
      are in hand.xml. Made here: J3 (knuckle -> proximal), J2 (proximal -> middle), J1 (middle
@@ -16,7 +16,9 @@
      does). Both J1 and J2 have their own motor and PID so that the split can be followed; on
      the real hand J1 is not controlled (thesis 7.2). Set targets of a coupled finger through
      J0. Torque limits (compliant, a fraction of a N·m): J3 0.5, J2 0.35, J1 0.25 N·m, which a
-     push of about 10 N at the fingertip overcomes; gravity on the whole finger (67 g at
+     push of about 10 N at the fingertip overcomes. Known limit: a load that flexes J1 harder
+     than its motor can hold breaks through the moving J1 <= J2 limit (see the report of
+     issue 5 / ModelsTest), and with J2 held back J1 runs up to about 1.3 deg ahead of J2; gravity on the whole finger (67 g at
      about 5 cm) needs 0.035 N·m. -->
 <library>
   <prototype name="shadowhand-finger">

@@ -12,9 +12,8 @@
      For the planned 34-taxel sensors use fingertips-tactile34.xml instead of this file. -->
 <library>
   <prototype name="shadowhand-distal">
-    <geometry type="box">
-      <size>1.7 2.5 1.5</size><mass>12</mass>
-      <position>0 1.35 0.05</position>
+    <geometry type="mesh">
+      <file>meshes/distal.obj</file><mass>12</mass>
     </geometry>
     <friction>1.0</friction>
     <baseconnector type="hinge"/>
@@ -26,9 +25,8 @@
   </prototype>
 
   <prototype name="shadowhand-thdistal">
-    <geometry type="box">
-      <size>1.9 2.65 1.7</size><mass>16</mass>
-      <position>0 1.425 0.05</position>
+    <geometry type="mesh">
+      <file>meshes/thdistal.obj</file><mass>16</mass>
     </geometry>
     <friction>1.0</friction>
     <baseconnector type="hinge"/>

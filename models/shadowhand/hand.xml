@@ -25,27 +25,31 @@
      hand is compliant (a finger yields to a push of a few newtons) but can hold itself against
      gravity in every orientation: wrist 5 / 3 N·m (the hand below the wrist is about 0.8 kg
      at 7 cm, 0.55 N·m), finger base joints 0.3 N·m. Speeds are the URDF velocity limits
-     (2 rad/s = 115 deg/s; 4 rad/s = 229 deg/s for THJ1, THJ3, THJ4, THJ5). PID: kp = 20 1/s
-     (a 20 deg step reaches 90 % in about 0.17 s; Shadow's specification says 0.2 s, thesis
+     (2 rad/s = 115 deg/s; 4 rad/s = 229 deg/s for THJ1, THJ3, THJ4, THJ5). PID: kp = 50 1/s
+     (a 20 deg step reaches 90 % in about 0.2 s, limited by the speed; Shadow's specification says 0.2 s, thesis
      7.2), no integral (the velocity motor holds a joint against a steady load by itself),
      no derivative.
 
      MASSES. The thesis's hand weighs about 4.2 kg with its centre of mass about 12 cm from
-     the mounting plate (thesis 3.1). The links below the wrist carry the URDF masses
-     (reference: wrist 100 g, palm 300 g, knuckle 8, proximal 30, middle 17, distal 12,
-     LF metacarpal 30, thumb 10/40/5/20/16 g); the forearm takes the rest (3411 g) and, with
-     its heavy base (valves and muscle ends near the plate), puts the whole hand's centre of
-     mass at 12 cm. Link shapes are boxes and cylinders of the real links' size; only the
+     the mounting plate (thesis 3.1); the part masses are estimates (thesis 6.5). The links
+     below the wrist carry the URDF masses (reference: palm 300 g, proximal 30, middle 17,
+     distal 12, LF metacarpal 30, thumb proximal 40, thumb distal 16 g) except where a light
+     link sits between heavier ones, which JBullet's iterative solver handles badly (the chain
+     sags and drifts): wrist 300 g (URDF 100), knuckles 20 g (8), thumb base 25 g (10), thumb
+     hub 20 g (5), thumb middle 25 g (20). Those 1072 g below the forearm have their centre of
+     mass 29.9 cm from the plate; the forearm takes the rest, 3128 g, most of it (2852 g) in
+     its wide base next to the plate (valves and the muscles' ends), so that the whole hand
+     weighs 4200 g with its centre of mass 12.0 cm from the plate. Link shapes are boxes and cylinders of the real links' size; only the
      distal phalanges are meshes (thesis 6.5). -->
 <library>
   <prototype name="shadowhand">
     <!-- forearm: 13.5 cm diameter at its widest (thesis 3.1), narrowing towards the wrist -->
     <geometry type="cylinder">
-      <radius>6.75</radius><length>10</length><mass>2550</mass>
+      <radius>6.75</radius><length>10</length><mass>2852</mass>
       <position>0 5 0</position>
     </geometry>
     <geometry type="cylinder">
-      <radius>4</radius><length>9.5</length><mass>861</mass>
+      <radius>4</radius><length>9.5</length><mass>276</mass>
       <position>0 14.75 0</position>
     </geometry>
     <friction>0.5</friction>
@@ -144,7 +148,7 @@
     </controller>
   </prototype>
 
-  <!-- Wrist link between WRJ2 and WRJ1 (URDF "wrist", 100 g); origin at WRJ2. -->
+  <!-- Wrist link between WRJ2 and WRJ1 (URDF "wrist", 100 g; here 300 g, see MASSES); origin at WRJ2. -->
   <prototype name="shadowhand-wrist">
     <geometry type="box">
       <size>3.2 3.0 2.6</size><mass>300</mass>
