@@ -12,7 +12,8 @@ import picocli.CommandLine.Command;
 @Command(name = "graspsim", mixinStandardHelpOptions = true,
         versionProvider = Main.Version.class,
         description = "Physics-based simulator for grasping with multi-finger robot hands.",
-        subcommands = {CheckCommand.class, RunCommand.class, CommandLine.HelpCommand.class})
+        subcommands = {CheckCommand.class, RunCommand.class, GuiCommand.class,
+            ScreenshotCommand.class, CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
     /** Exit code for success. */
     public static final int OK = 0;

@@ -241,19 +241,52 @@ public final class PhysicsWorld {
         return Optional.empty();
     }
 
+    /**
+     * Casts a ray and finds the nearest body it hits (for picking with the mouse).
+     *
+     * @param from the ray's start, world frame, cm
+     * @param to the ray's end, world frame, cm
+     * @return the nearest hit between the two points, if any
+     */
+    public Optional<RayHit> pick(Vec3 from, Vec3 to) {
+        checkThread();
+        Vector3f a = Converter.toBullet(from);
+        Vector3f b = Converter.toBullet(to);
+        com.bulletphysics.collision.dispatch.CollisionWorld.ClosestRayResultCallback hit =
+                new com.bulletphysics.collision.dispatch.CollisionWorld.ClosestRayResultCallback(
+                        a, b);
+        dynamics.rayTest(a, b, hit);
+        if (!hit.hasHit()) {
+            return Optional.empty();
+        }
+        PhysicsBody body = owner(hit.collisionObject);
+        if (body == null) {
+            return Optional.empty();
+        }
+        Vec3 n = Converter.toVec3(hit.hitNormalWorld);
+        return Optional.of(new RayHit(body.name(), Converter.toVec3(hit.hitPointWorld),
+                n.length() > 0 ? n.normalized() : n, hit.closestHitFraction,
+                !body.isStatic() && !body.isKinematic()));
+    }
+
     private PhysicsBody owner(Object collisionObject) {
         Object user = ((com.bulletphysics.collision.dispatch.CollisionObject) collisionObject)
                 .getUserPointer();
         return user instanceof PhysicsBody pb ? pb : null;
     }
 
-    private void checkThread() {
+    /**
+     * Claims the world for the calling thread if no thread owns it yet; complains otherwise.
+     *
+     * @throws IllegalStateException when another thread owns the world
+     */
+    void checkThread() {
         Thread t = owner;
         if (t == null) {
             owner = Thread.currentThread();
         } else if (t != Thread.currentThread()) {
             throw new IllegalStateException("the physics world is owned by thread '"
-                    + t.getName() + "' but was stepped from '"
+                    + t.getName() + "' but was used from '"
                     + Thread.currentThread().getName() + "'; other threads send commands");
         }
     }
