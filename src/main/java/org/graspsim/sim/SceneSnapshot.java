@@ -35,7 +35,7 @@ public record SceneSnapshot(
      * @param running whether time advances (false: paused or stopped by a failure)
      * @param realTime whether steps are paced to the wall clock (false: as fast as possible)
      * @param realTimeFactor simulated seconds per wall-clock second, measured over the last
-     *     half second (0 before the first measurement or while paused)
+     *     quarter second (0 before the first measurement or while paused)
      * @param stepsPerSecond internal steps per wall-clock second, measured likewise
      */
     public record Status(

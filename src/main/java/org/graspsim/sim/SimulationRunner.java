@@ -37,7 +37,7 @@ public final class SimulationRunner implements AutoCloseable {
     /** The longest the thread sleeps while running in real time, ns. */
     private static final long MAX_WAIT_NANOS = 20_000_000L;
     /** The window for measuring speeds, ns. */
-    private static final long METER_WINDOW_NANOS = 500_000_000L;
+    private static final long METER_WINDOW_NANOS = 250_000_000L;
     private static final long JOIN_MILLIS = 10_000;
     private static final String DRAG_KEY = "drag";
     private static final System.Logger LOG = System.getLogger(SimulationRunner.class.getName());
@@ -57,6 +57,8 @@ public final class SimulationRunner implements AutoCloseable {
     private boolean running;
     private boolean realTime;
     private BodyDragger dragger;
+    /** Futures of commands that ran, completed once their effect is published. */
+    private final List<Runnable> completions = new java.util.ArrayList<>();
 
     private SimulationRunner(Simulator sim, RunnerSettings settings) {
         this.sim = Objects.requireNonNull(sim, "sim");
@@ -159,7 +161,10 @@ public final class SimulationRunner implements AutoCloseable {
     public <T> CompletableFuture<T> call(Function<Simulator, T> query) {
         Objects.requireNonNull(query, "query");
         CompletableFuture<T> result = new CompletableFuture<>();
-        post(() -> result.complete(query.apply(sim)), result);
+        post(() -> {
+            T value = query.apply(sim);
+            completions.add(() -> result.complete(value));
+        }, result);
         return result;
     }
 
@@ -251,7 +256,8 @@ public final class SimulationRunner implements AutoCloseable {
                 return Optional.empty();
             }
             dragger = BodyDragger.grab(s.physics(), hit.get().body(), hit.get().point());
-            return Optional.of(new Grab(hit.get().body(), hit.get().point()));
+            return Optional.of(new Grab(hit.get().body(), hit.get().point(),
+                    dragger.pivotInBody()));
         });
     }
 
@@ -318,7 +324,7 @@ public final class SimulationRunner implements AutoCloseable {
         CompletableFuture<Void> result = new CompletableFuture<>();
         post(() -> {
             action.run();
-            result.complete(null);
+            completions.add(() -> result.complete(null));
         }, result);
         return result;
     }
@@ -349,20 +355,20 @@ public final class SimulationRunner implements AutoCloseable {
         try {
             restartClocks();
             while (!closing) {
-                boolean changed = runCommands();
+                if (runCommands()) {
+                    publish();
+                    complete();
+                }
                 if (closing) {
                     break;
                 }
                 if (running) {
                     if (realTime) {
-                        paceOnce(changed);
+                        paceOnce();
                     } else {
                         runFastBatch();
                     }
                 } else {
-                    if (changed) {
-                        publish();
-                    }
                     mailbox.await(Long.MAX_VALUE);
                 }
             }
@@ -375,6 +381,7 @@ public final class SimulationRunner implements AutoCloseable {
             runCommands(); // fails whatever is left
             releaseDragQuietly();
             publish();
+            complete();
         }
     }
 
@@ -387,12 +394,18 @@ public final class SimulationRunner implements AutoCloseable {
         return !commands.isEmpty();
     }
 
-    private void paceOnce(boolean changed) throws InterruptedException {
+    /** Completes the futures of the commands whose effect was just published. */
+    private void complete() {
+        for (Runnable r : completions) {
+            r.run();
+        }
+        completions.clear();
+    }
+
+    private void paceOnce() throws InterruptedException {
         int n = pacer.stepsDue(clock.getAsLong(), sim.timestep());
         if (n > 0) {
             runSteps(n);
-        }
-        if (n > 0 || changed) {
             publish();
         }
         if (running) {

@@ -95,6 +95,8 @@ final class SceneRenderer implements AutoCloseable {
     /** Half the width of the ground grid, cm, and its spacing. */
     private static final int GRID_HALF = 200;
     private static final int GRID_STEP = 10;
+    /** The grid lies this far below y = 0 (cm), so that a floor at y = 0 covers it. */
+    private static final double GRID_DROP = 0.05;
     /** The gap between split views, pixels. */
     static final int SPLIT_GAP = 2;
 
@@ -195,10 +197,10 @@ final class SceneRenderer implements AutoCloseable {
         glLineWidth(1);
         glBegin(GL_LINES);
         for (int i = -GRID_HALF; i <= GRID_HALF; i += GRID_STEP) {
-            glVertex3d(i, 0, -GRID_HALF);
-            glVertex3d(i, 0, GRID_HALF);
-            glVertex3d(-GRID_HALF, 0, i);
-            glVertex3d(GRID_HALF, 0, i);
+            glVertex3d(i, -GRID_DROP, -GRID_HALF);
+            glVertex3d(i, -GRID_DROP, GRID_HALF);
+            glVertex3d(-GRID_HALF, -GRID_DROP, i);
+            glVertex3d(GRID_HALF, -GRID_DROP, i);
         }
         glEnd();
     }

@@ -228,7 +228,26 @@ public final class ViewerInput {
      * @return its name, while the left button holds one
      */
     public Optional<String> dragged() {
-        return gesture instanceof Drag d ? Optional.of(d.grab().body()) : Optional.empty();
+        return grab().map(Grab::body);
+    }
+
+    /**
+     * The grab of the body being dragged.
+     *
+     * @return the grab, while the left button holds a body
+     */
+    public Optional<Grab> grab() {
+        return gesture instanceof Drag d ? Optional.of(d.grab()) : Optional.empty();
+    }
+
+    /**
+     * Where the held point is pulled to now.
+     *
+     * @return the target, world frame, cm, while a body is dragged
+     */
+    public Optional<Vec3> dragTarget() {
+        return gesture instanceof Drag d ? Optional.of(dragTarget(d, lastX, lastY))
+                : Optional.empty();
     }
 
     private int viewAt(double x) {
