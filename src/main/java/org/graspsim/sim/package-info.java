@@ -1,5 +1,8 @@
 /**
  * The fixed-step simulation loop (thesis 4.2, 4.3): an external time interface that runs whole
- * internal steps, each with the phases physics, sensor update, user hook, controllers and motors.
+ * internal steps, each with the phases physics, sensor update, user hook, controllers and motors;
+ * and {@link org.graspsim.sim.SimulationRunner}, which runs it on a thread of its own with
+ * real-time pacing, a command mailbox and immutable {@link org.graspsim.sim.SceneSnapshot}s for
+ * viewers and control panels.
  */
 package org.graspsim.sim;
