@@ -345,6 +345,13 @@ public final class SimulationRunner implements AutoCloseable {
                 result.completeExceptionally(e);
             }
         });
+        if (closing) {
+            // closed while posting: the thread may have drained for the last time already, so
+            // fail what is left here (closed commands only complete their futures)
+            for (Runnable r : mailbox.drain()) {
+                r.run();
+            }
+        }
     }
 
     private static IllegalStateException closed() {
