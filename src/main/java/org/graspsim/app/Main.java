@@ -12,9 +12,9 @@ import picocli.CommandLine.Command;
 @Command(name = "graspsim", mixinStandardHelpOptions = true,
         versionProvider = Main.Version.class,
         description = "Physics-based simulator for grasping with multi-finger robot hands.",
-        subcommands = {CheckCommand.class, RunCommand.class, LogCommand.class,
-            ImportMeshCommand.class, TeleopCommand.class, BenchCommand.class,
-            CommandLine.HelpCommand.class})
+        subcommands = {CheckCommand.class, RunCommand.class, GuiCommand.class,
+            ScreenshotCommand.class, LogCommand.class, ImportMeshCommand.class,
+            TeleopCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
     /** Exit code for success. */
     public static final int OK = 0;
