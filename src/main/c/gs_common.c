@@ -2,6 +2,7 @@
 #include "gs_native.h"
 
 #include <errno.h>
+#include <poll.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <string.h>
@@ -107,6 +108,52 @@ long long gs_now_ms(void) {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (long long)ts.tv_sec * 1000LL + ts.tv_nsec / 1000000L;
+}
+
+struct gs_slot *gs_begin_io(JNIEnv *env, jlong handle, enum gs_kind expected, jbyteArray buf,
+                            jint off, jint len, jint timeoutMs) {
+    if (!gs_check_range(env, buf, off, len)) {
+        return NULL;
+    }
+    if (timeoutMs < 0) {
+        gs_throw_illegal(env, "timeout must be >= 0 ms");
+        return NULL;
+    }
+    return gs_handle_acquire(env, handle, expected);
+}
+
+int gs_wait_fd(JNIEnv *env, struct gs_slot *s, short events, long long deadline, const char *op) {
+    for (;;) {
+        if (atomic_load(&s->closing)) {
+            char msg[512];
+            snprintf(msg, sizeof msg, "%s %s: handle closed during the call", op, s->name);
+            gs_throw_io(env, msg);
+            return -1;
+        }
+        long long left = deadline - gs_now_ms();
+        if (left < 0) {
+            left = 0;
+        }
+        int slice = left > GS_POLL_SLICE_MS ? GS_POLL_SLICE_MS : (int)left;
+        struct pollfd p = {.fd = s->fd, .events = events, .revents = 0};
+        int n = poll(&p, 1, slice);
+        if (n < 0) {
+            int err = errno;
+            if (err == EINTR) {
+                continue;
+            }
+            char msg[512];
+            snprintf(msg, sizeof msg, "%s %s: poll", op, s->name);
+            gs_throw_errno(env, err, msg);
+            return -1;
+        }
+        if (n > 0) {
+            return p.revents;
+        }
+        if (left <= slice) {
+            return 0;
+        }
+    }
 }
 
 jlong gs_handle_new(JNIEnv *env, int fd, enum gs_kind kind, const char *name) {

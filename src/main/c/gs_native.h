@@ -60,4 +60,14 @@ long long gs_now_ms(void);
 /** Longest single poll(2) wait, so that a concurrent close is noticed promptly. */
 #define GS_POLL_SLICE_MS 50
 
+/** Starts a transfer: checks (buf, off, len) and timeoutMs >= 0, then acquires the handle as
+ * gs_handle_acquire does; throws and returns NULL when any of that fails. */
+struct gs_slot *gs_begin_io(JNIEnv *env, jlong handle, enum gs_kind expected, jbyteArray buf,
+                            jint off, jint len, jint timeoutMs);
+
+/** Polls the slot's fd for events until deadline (gs_now_ms() time), in slices of
+ * GS_POLL_SLICE_MS, retrying on EINTR. Returns revents, 0 on timeout, or -1 with an exception
+ * pending ("OP NAME: handle closed during the call", or the poll errno). */
+int gs_wait_fd(JNIEnv *env, struct gs_slot *s, short events, long long deadline, const char *op);
+
 #endif

@@ -57,42 +57,6 @@ JNIEXPORT jlong JNICALL Java_org_graspsim_hw_NativeBridge_canOpen(JNIEnv *env, j
     return gs_handle_new(env, fd, GS_SOCKETCAN, what);
 }
 
-static int wait_fd(JNIEnv *env, struct gs_slot *s, short events, int timeoutMs,
-                   const char *op) {
-    long long deadline = gs_now_ms() + timeoutMs;
-    for (;;) {
-        if (atomic_load(&s->closing)) {
-            char msg[512];
-            snprintf(msg, sizeof msg, "%s %s: handle closed during the call", op, s->name);
-            gs_throw_io(env, msg);
-            return -1;
-        }
-        long long left = deadline - gs_now_ms();
-        if (left < 0) {
-            left = 0;
-        }
-        int slice = left > GS_POLL_SLICE_MS ? GS_POLL_SLICE_MS : (int)left;
-        struct pollfd p = {.fd = s->fd, .events = events, .revents = 0};
-        int n = poll(&p, 1, slice);
-        if (n < 0) {
-            int err = errno;
-            if (err == EINTR) {
-                continue;
-            }
-            char msg[512];
-            snprintf(msg, sizeof msg, "%s %s: poll", op, s->name);
-            gs_throw_errno(env, err, msg);
-            return -1;
-        }
-        if (n > 0) {
-            return p.revents;
-        }
-        if (left <= slice) {
-            return 0;
-        }
-    }
-}
-
 JNIEXPORT jboolean JNICALL Java_org_graspsim_hw_NativeBridge_canSend(JNIEnv *env, jclass cls,
                                                                      jlong handle, jint id,
                                                                      jboolean extended,
@@ -118,7 +82,7 @@ JNIEXPORT jboolean JNICALL Java_org_graspsim_hw_NativeBridge_canSend(JNIEnv *env
     (*env)->GetByteArrayRegion(env, data, 0, len, (jbyte *)frame.data);
     jboolean sent = JNI_FALSE;
     for (;;) {
-        int ev = wait_fd(env, s, POLLOUT, timeoutMs, "send");
+        int ev = gs_wait_fd(env, s, POLLOUT, gs_now_ms() + timeoutMs, "send");
         if (ev <= 0) {
             break;
         }
@@ -147,20 +111,13 @@ JNIEXPORT jint JNICALL Java_org_graspsim_hw_NativeBridge_canReceive(JNIEnv *env,
                                                                     jbyteArray out,
                                                                     jint timeoutMs) {
     (void)cls;
-    if (!gs_check_range(env, out, 0, 12)) {
-        return -1;
-    }
-    if (timeoutMs < 0) {
-        gs_throw_illegal(env, "timeout must be >= 0 ms");
-        return -1;
-    }
-    struct gs_slot *s = gs_handle_acquire(env, handle, GS_SOCKETCAN);
+    struct gs_slot *s = gs_begin_io(env, handle, GS_SOCKETCAN, out, 0, 12, timeoutMs);
     if (s == NULL) {
         return -1;
     }
     jint result = -1;
     for (;;) {
-        int ev = wait_fd(env, s, POLLIN, timeoutMs, "receive");
+        int ev = gs_wait_fd(env, s, POLLIN, gs_now_ms() + timeoutMs, "receive");
         if (ev <= 0) {
             break;
         }

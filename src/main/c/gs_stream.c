@@ -179,51 +179,50 @@ JNIEXPORT jlong JNICALL Java_org_graspsim_hw_NativeBridge_tcpConnect(JNIEnv *env
     return gs_handle_new(env, fd, GS_TCP, what);
 }
 
-/* Waits for events on the slot's fd until the deadline, in slices; returns revents, 0 on
- * timeout, -1 with an exception pending. */
+/* gs_wait_fd, and a descriptor that is not open (POLLNVAL) is an error: -1 with an exception
+ * pending. */
 static int wait_for(JNIEnv *env, struct gs_slot *s, short events, long long deadline,
                     const char *op) {
-    for (;;) {
-        if (atomic_load(&s->closing)) {
-            char msg[512];
-            snprintf(msg, sizeof msg, "%s %s: handle closed during the call", op, s->name);
-            gs_throw_io(env, msg);
-            return -1;
-        }
-        long long left = deadline - gs_now_ms();
-        if (left < 0) {
-            left = 0;
-        }
-        int slice = left > GS_POLL_SLICE_MS ? GS_POLL_SLICE_MS : (int)left;
-        struct pollfd p = {.fd = s->fd, .events = events, .revents = 0};
-        int n = poll(&p, 1, slice);
-        if (n < 0) {
-            int err = errno;
-            if (err == EINTR) {
-                continue;
-            }
-            char msg[512];
-            snprintf(msg, sizeof msg, "%s %s: poll", op, s->name);
-            gs_throw_errno(env, err, msg);
-            return -1;
-        }
-        if (n > 0) {
-            if (p.revents & POLLNVAL) {
-                char msg[512];
-                snprintf(msg, sizeof msg, "%s %s: descriptor is not open", op, s->name);
-                gs_throw_io(env, msg);
-                return -1;
-            }
-            return p.revents;
-        }
-        if (left <= slice) {
-            return 0;
-        }
+    int ev = gs_wait_fd(env, s, events, deadline, op);
+    if (ev > 0 && (ev & POLLNVAL)) {
+        char msg[512];
+        snprintf(msg, sizeof msg, "%s %s: descriptor is not open", op, s->name);
+        gs_throw_io(env, msg);
+        return -1;
     }
+    return ev;
+}
+
+/* Starts a byte transfer: checks the arguments and acquires a serial or TCP handle; throws and
+ * returns NULL otherwise (a SocketCAN handle included). op names the call in messages. */
+static struct gs_slot *begin_stream(JNIEnv *env, jlong handle, jbyteArray buf, jint off,
+                                    jint len, jint timeoutMs, const char *op) {
+    struct gs_slot *s = gs_begin_io(env, handle, GS_FREE, buf, off, len, timeoutMs);
+    if (s != NULL && s->kind == GS_SOCKETCAN) {
+        gs_handle_release(s);
+        char msg[512];
+        snprintf(msg, sizeof msg, "%s: a SocketCAN handle moves frames, not bytes", op);
+        gs_throw_illegal(env, msg);
+        return NULL;
+    }
+    return s;
 }
 
 static int is_hangup_errno(int err) {
     return err == EIO || err == ECONNRESET || err == EPIPE || err == ENXIO;
+}
+
+/* Throws for a failed transfer: PeerClosedException "OP NAME: peer closed" when the peer hung
+ * up, else NativeIOException "OP NAME: strerror (errno N)". */
+static void throw_transfer_failure(JNIEnv *env, const struct gs_slot *s, const char *op,
+                                   int hangup, int err) {
+    char what[512];
+    snprintf(what, sizeof what, "%s %s", op, s->name);
+    if (hangup) {
+        gs_throw_peer_closed(env, what);
+    } else {
+        gs_throw_errno(env, err, what);
+    }
 }
 
 JNIEXPORT jint JNICALL Java_org_graspsim_hw_NativeBridge_read(JNIEnv *env, jclass cls,
@@ -231,20 +230,8 @@ JNIEXPORT jint JNICALL Java_org_graspsim_hw_NativeBridge_read(JNIEnv *env, jclas
                                                               jint off, jint len,
                                                               jint timeoutMs) {
     (void)cls;
-    if (!gs_check_range(env, buf, off, len)) {
-        return -1;
-    }
-    if (timeoutMs < 0) {
-        gs_throw_illegal(env, "timeout must be >= 0 ms");
-        return -1;
-    }
-    struct gs_slot *s = gs_handle_acquire(env, handle, GS_FREE);
+    struct gs_slot *s = begin_stream(env, handle, buf, off, len, timeoutMs, "read");
     if (s == NULL) {
-        return -1;
-    }
-    if (s->kind == GS_SOCKETCAN) {
-        gs_handle_release(s);
-        gs_throw_illegal(env, "read: a SocketCAN handle moves frames, not bytes");
         return -1;
     }
     if (len > GS_MAX_IO_CHUNK) {
@@ -268,27 +255,15 @@ JNIEXPORT jint JNICALL Java_org_graspsim_hw_NativeBridge_read(JNIEnv *env, jclas
             result = (jint)n;
             break;
         }
-        int err = errno;
-        if (n == 0 || (n < 0 && is_hangup_errno(err))) {
-            char what[512];
-            snprintf(what, sizeof what, "read %s", s->name);
-            gs_throw_peer_closed(env, what);
-            result = -1;
-            break;
-        }
-        if (err == EAGAIN || err == EWOULDBLOCK || err == EINTR) {
-            if (ev & (POLLHUP | POLLERR)) {
-                char what[512];
-                snprintf(what, sizeof what, "read %s", s->name);
-                gs_throw_peer_closed(env, what);
-                result = -1;
-                break;
+        int err = errno; /* n <= 0 from here on */
+        int hangup = n == 0 || is_hangup_errno(err);
+        if (!hangup && (err == EAGAIN || err == EWOULDBLOCK || err == EINTR)) {
+            if (!(ev & (POLLHUP | POLLERR))) {
+                continue;
             }
-            continue;
+            hangup = 1; /* nothing to read and the peer is gone */
         }
-        char what[512];
-        snprintf(what, sizeof what, "read %s", s->name);
-        gs_throw_errno(env, err, what);
+        throw_transfer_failure(env, s, "read", hangup, err);
         result = -1;
         break;
     }
@@ -301,20 +276,8 @@ JNIEXPORT jint JNICALL Java_org_graspsim_hw_NativeBridge_write(JNIEnv *env, jcla
                                                                jint off, jint len,
                                                                jint timeoutMs) {
     (void)cls;
-    if (!gs_check_range(env, buf, off, len)) {
-        return -1;
-    }
-    if (timeoutMs < 0) {
-        gs_throw_illegal(env, "timeout must be >= 0 ms");
-        return -1;
-    }
-    struct gs_slot *s = gs_handle_acquire(env, handle, GS_FREE);
+    struct gs_slot *s = begin_stream(env, handle, buf, off, len, timeoutMs, "write");
     if (s == NULL) {
-        return -1;
-    }
-    if (s->kind == GS_SOCKETCAN) {
-        gs_handle_release(s);
-        gs_throw_illegal(env, "write: a SocketCAN handle moves frames, not bytes");
         return -1;
     }
     long long deadline = gs_now_ms() + timeoutMs;
@@ -341,13 +304,7 @@ JNIEXPORT jint JNICALL Java_org_graspsim_hw_NativeBridge_write(JNIEnv *env, jcla
         if (n < 0 && (err == EAGAIN || err == EWOULDBLOCK || err == EINTR)) {
             continue;
         }
-        char what[512];
-        snprintf(what, sizeof what, "write %s", s->name);
-        if (n == 0 || is_hangup_errno(err)) {
-            gs_throw_peer_closed(env, what);
-        } else {
-            gs_throw_errno(env, err, what);
-        }
+        throw_transfer_failure(env, s, "write", n == 0 || is_hangup_errno(err), err);
         done = -1;
         break;
     }

@@ -1,7 +1,6 @@
 package org.graspsim.hw;
 
 import java.io.IOException;
-import java.time.Duration;
 import java.util.Objects;
 
 /**
@@ -12,13 +11,12 @@ import java.util.Objects;
  * 921600 baud; any other rate is refused with an {@link IOException} before the device is
  * touched.
  */
-public final class SerialPort implements ByteLink {
-    private final NativeHandle handle;
+public final class SerialPort extends NativeByteLink {
     private final String path;
     private final int baud;
 
-    private SerialPort(NativeHandle handle, String path, int baud) {
-        this.handle = handle;
+    private SerialPort(long handle, String path, int baud) {
+        super(handle, path);
         this.path = path;
         this.baud = baud;
     }
@@ -38,7 +36,7 @@ public final class SerialPort implements ByteLink {
         Objects.requireNonNull(path, "path");
         NativeLibrary.load();
         long h = NativeBridge.serialOpen(path, baud);
-        return new SerialPort(new NativeHandle(h, path), path, baud);
+        return new SerialPort(h, path, baud);
     }
 
     /** @return the device path */
@@ -49,26 +47,6 @@ public final class SerialPort implements ByteLink {
     /** @return the line rate in bit/s */
     public int baud() {
         return baud;
-    }
-
-    @Override
-    public int read(byte[] buf, int off, int len, Duration timeout) throws IOException {
-        return handle.read(buf, off, len, timeout);
-    }
-
-    @Override
-    public void write(byte[] data, int off, int len, Duration timeout) throws IOException {
-        handle.write(data, off, len, timeout);
-    }
-
-    @Override
-    public String name() {
-        return path;
-    }
-
-    @Override
-    public void close() throws IOException {
-        handle.close();
     }
 
     @Override

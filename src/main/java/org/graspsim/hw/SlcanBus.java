@@ -1,10 +1,8 @@
 package org.graspsim.hw;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.time.Duration;
 import java.util.Optional;
-import java.util.concurrent.atomic.AtomicBoolean;
 
 /**
  * CAN over the slcan (Lawicel) ASCII protocol on a serial line: this side is the host, the
@@ -16,23 +14,14 @@ import java.util.concurrent.atomic.AtomicBoolean;
  * 4-digit timestamp. Transmit acknowledgements ({@code z}/{@code Z}), remote frames and lines
  * that do not parse are dropped and counted ({@link #droppedLines()}). Closing sends {@code C\r}.
  */
-final class SlcanBus implements CanBus {
-    private static final Duration SEND_TIMEOUT = Duration.ofSeconds(1);
+final class SlcanBus extends TextCanBus {
     private static final int MAX_LINE = 64;
 
-    private final ByteLink link;
-    private final String spec;
-    private final Object writeLock = new Object();
-    private final byte[] chunk = new byte[512];
     private final StringBuilder line = new StringBuilder();
-    private int chunkPos;
-    private int chunkLen;
     private long dropped;
-    private final AtomicBoolean closed = new AtomicBoolean();
 
     private SlcanBus(ByteLink link, String spec) {
-        this.link = link;
-        this.spec = spec;
+        super(link, spec, 512);
     }
 
     /**
@@ -46,15 +35,13 @@ final class SlcanBus implements CanBus {
      */
     static SlcanBus open(ByteLink link, String spec, Duration timeout) throws IOException {
         SlcanBus bus = new SlcanBus(link, spec);
-        try {
-            bus.command("C", timeout, false);
-            bus.command("S8", timeout, true);
-            bus.command("O", timeout, true);
-            return bus;
-        } catch (IOException | RuntimeException e) {
-            link.close();
-            throw e;
-        }
+        bus.handshake(
+                () -> {
+                    bus.command("C", timeout, false);
+                    bus.command("S8", timeout, true);
+                    bus.command("O", timeout, true);
+                });
+        return bus;
     }
 
     private void command(String cmd, Duration timeout, boolean mustSucceed) throws IOException {
@@ -65,14 +52,14 @@ final class SlcanBus implements CanBus {
             int c = nextByte(deadline);
             if (c < 0) {
                 throw new HardwareTimeoutException(
-                        spec + ": no slcan acknowledgement of '" + cmd + "' within "
+                        spec() + ": no slcan acknowledgement of '" + cmd + "' within "
                                 + timeout.toMillis() + " ms (is an slcan adapter on "
-                                + link.name() + "?)");
+                                + linkName() + "?)");
             }
             if (c == 0x07) {
                 if (mustSucceed) {
                     throw new HardwareProtocolException(
-                            spec + ": the slcan adapter refused '" + cmd + "' (BEL)");
+                            spec() + ": the slcan adapter refused '" + cmd + "' (BEL)");
                 }
                 return;
             }
@@ -84,26 +71,6 @@ final class SlcanBus implements CanBus {
             } else if (line.length() < MAX_LINE) {
                 line.append((char) c);
             }
-        }
-    }
-
-    /** Next byte from the link, or -1 when the deadline passes. */
-    private int nextByte(long deadline) throws IOException {
-        while (chunkPos >= chunkLen) {
-            long left = deadline - System.nanoTime();
-            if (left <= 0) {
-                return -1;
-            }
-            chunkLen = link.read(chunk, 0, chunk.length, Duration.ofNanos(left));
-            chunkPos = 0;
-        }
-        return chunk[chunkPos++] & 0xFF;
-    }
-
-    private void writeAscii(String text) throws IOException {
-        byte[] bytes = text.getBytes(StandardCharsets.US_ASCII);
-        synchronized (writeLock) {
-            link.write(bytes, SEND_TIMEOUT);
         }
     }
 
@@ -188,15 +155,12 @@ final class SlcanBus implements CanBus {
     }
 
     @Override
-    public void send(CanFrame frame) throws IOException {
-        checkOpen();
-        writeAscii(encode(frame) + "\r");
+    String sendText(CanFrame frame) {
+        return encode(frame) + "\r";
     }
 
     @Override
-    public Optional<CanFrame> receive(Duration timeout) throws IOException {
-        checkOpen();
-        long deadline = System.nanoTime() + NativeHandle.millis(timeout) * 1_000_000L;
+    Optional<CanFrame> receiveBefore(long deadline) throws IOException {
         while (true) {
             int c = nextByte(deadline);
             if (c < 0) {
@@ -227,28 +191,15 @@ final class SlcanBus implements CanBus {
         return dropped;
     }
 
-    private void checkOpen() throws IOException {
-        if (closed.get()) {
-            throw new IOException(spec + " is closed");
-        }
-    }
-
+    /** Sends {@code C\r}, then closes the link. */
     @Override
-    public String spec() {
-        return spec;
-    }
-
-    @Override
-    public void close() throws IOException {
-        if (!closed.compareAndSet(false, true)) {
-            return;
-        }
+    void closeTransport() throws IOException {
         try {
             writeAscii("C\r");
         } catch (IOException e) {
             // the adapter is gone already; closing the line is all that is left to do
         } finally {
-            link.close();
+            super.closeTransport();
         }
     }
 }

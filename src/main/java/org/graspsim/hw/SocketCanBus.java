@@ -3,26 +3,23 @@ package org.graspsim.hw;
 import java.io.IOException;
 import java.time.Duration;
 import java.util.Optional;
-import java.util.concurrent.atomic.AtomicBoolean;
 
 /**
  * CAN through a Linux SocketCAN raw socket ({@code PF_CAN}, {@code CAN_RAW}); frames are moved
  * by the native library as (id, flags, data). Remote and error frames are dropped.
  */
-final class SocketCanBus implements CanBus {
+final class SocketCanBus extends AbstractCanBus {
     private static final int SEND_TIMEOUT_MS = 1000;
     private static final int EFF_FLAG = 0x80000000;
     private static final int RTR_FLAG = 0x40000000;
     private static final int ERR_FLAG = 0x20000000;
 
     private final long handle;
-    private final String spec;
     private final byte[] packed = new byte[12];
-    private final AtomicBoolean closed = new AtomicBoolean();
 
     private SocketCanBus(long handle, String spec) {
+        super(spec);
         this.handle = handle;
-        this.spec = spec;
     }
 
     /**
@@ -47,7 +44,7 @@ final class SocketCanBus implements CanBus {
                 handle, frame.id(), frame.extended(), frame.data(), frame.dlc(),
                 SEND_TIMEOUT_MS)) {
             throw new HardwareTimeoutException(
-                    spec + ": could not send " + frame + " within " + SEND_TIMEOUT_MS + " ms");
+                    spec() + ": could not send " + frame + " within " + SEND_TIMEOUT_MS + " ms");
         }
     }
 
@@ -75,22 +72,8 @@ final class SocketCanBus implements CanBus {
         }
     }
 
-    private void checkOpen() throws IOException {
-        if (closed.get()) {
-            throw new IOException(spec + " is closed");
-        }
-    }
-
     @Override
-    public String spec() {
-        return spec;
-    }
-
-    @Override
-    public void close() throws IOException {
-        if (!closed.compareAndSet(false, true)) {
-            return;
-        }
+    void closeTransport() throws IOException {
         NativeBridge.close(handle);
     }
 }

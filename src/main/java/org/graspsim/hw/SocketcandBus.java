@@ -1,12 +1,10 @@
 package org.graspsim.hw;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
-import java.util.concurrent.atomic.AtomicBoolean;
 
 /**
  * CAN through a socketcand server over TCP, in raw mode: this side is the client.
@@ -18,23 +16,14 @@ import java.util.concurrent.atomic.AtomicBoolean;
  * with a 3-digit id for 11-bit frames and an 8-digit id for 29-bit frames. A {@code < error … >}
  * message raises {@link HardwareProtocolException}; other messages are dropped.
  */
-final class SocketcandBus implements CanBus {
-    private static final Duration SEND_TIMEOUT = Duration.ofSeconds(1);
+final class SocketcandBus extends TextCanBus {
     private static final int MAX_MESSAGE = 256;
 
-    private final ByteLink link;
-    private final String spec;
-    private final Object writeLock = new Object();
-    private final byte[] chunk = new byte[1024];
     private final StringBuilder message = new StringBuilder();
-    private int chunkPos;
-    private int chunkLen;
     private boolean inMessage;
-    private final AtomicBoolean closed = new AtomicBoolean();
 
     private SocketcandBus(ByteLink link, String spec) {
-        this.link = link;
-        this.spec = spec;
+        super(link, spec, 1024);
     }
 
     /**
@@ -50,17 +39,15 @@ final class SocketcandBus implements CanBus {
     static SocketcandBus open(ByteLink link, String channel, String spec, Duration timeout)
             throws IOException {
         SocketcandBus bus = new SocketcandBus(link, spec);
-        try {
-            bus.expect("hi", timeout);
-            bus.writeAscii("< open " + channel + " >");
-            bus.expect("ok", timeout);
-            bus.writeAscii("< rawmode >");
-            bus.expect("ok", timeout);
-            return bus;
-        } catch (IOException | RuntimeException e) {
-            link.close();
-            throw e;
-        }
+        bus.handshake(
+                () -> {
+                    bus.expect("hi", timeout);
+                    bus.writeAscii("< open " + channel + " >");
+                    bus.expect("ok", timeout);
+                    bus.writeAscii("< rawmode >");
+                    bus.expect("ok", timeout);
+                });
+        return bus;
     }
 
     private void expect(String body, Duration timeout) throws IOException {
@@ -68,12 +55,12 @@ final class SocketcandBus implements CanBus {
         String got = nextMessage(deadline);
         if (got == null) {
             throw new HardwareTimeoutException(
-                    spec + ": no '< " + body + " >' from the socketcand server within "
+                    spec() + ": no '< " + body + " >' from the socketcand server within "
                             + timeout.toMillis() + " ms");
         }
         if (!got.equals(body)) {
             throw new HardwareProtocolException(
-                    spec + ": expected '< " + body + " >' from the socketcand server, got '< "
+                    spec() + ": expected '< " + body + " >' from the socketcand server, got '< "
                             + got + " >'");
         }
     }
@@ -81,15 +68,11 @@ final class SocketcandBus implements CanBus {
     /** Next message body between '<' and '>', trimmed; null when the deadline passes. */
     private String nextMessage(long deadline) throws IOException {
         while (true) {
-            while (chunkPos >= chunkLen) {
-                long left = deadline - System.nanoTime();
-                if (left <= 0) {
-                    return null;
-                }
-                chunkLen = link.read(chunk, 0, chunk.length, Duration.ofNanos(left));
-                chunkPos = 0;
+            int b = nextByte(deadline);
+            if (b < 0) {
+                return null;
             }
-            char c = (char) (chunk[chunkPos++] & 0xFF);
+            char c = (char) b;
             if (c == '<') {
                 inMessage = true;
                 message.setLength(0);
@@ -103,13 +86,6 @@ final class SocketcandBus implements CanBus {
                     message.append(c);
                 }
             }
-        }
-    }
-
-    private void writeAscii(String text) throws IOException {
-        byte[] bytes = text.getBytes(StandardCharsets.US_ASCII);
-        synchronized (writeLock) {
-            link.write(bytes, SEND_TIMEOUT);
         }
     }
 
@@ -197,15 +173,12 @@ final class SocketcandBus implements CanBus {
     }
 
     @Override
-    public void send(CanFrame frame) throws IOException {
-        checkOpen();
-        writeAscii(encode(frame));
+    String sendText(CanFrame frame) {
+        return encode(frame);
     }
 
     @Override
-    public Optional<CanFrame> receive(Duration timeout) throws IOException {
-        checkOpen();
-        long deadline = System.nanoTime() + NativeHandle.millis(timeout) * 1_000_000L;
+    Optional<CanFrame> receiveBefore(long deadline) throws IOException {
         while (true) {
             String body = nextMessage(deadline);
             if (body == null) {
@@ -218,22 +191,4 @@ final class SocketcandBus implements CanBus {
         }
     }
 
-    private void checkOpen() throws IOException {
-        if (closed.get()) {
-            throw new IOException(spec + " is closed");
-        }
-    }
-
-    @Override
-    public String spec() {
-        return spec;
-    }
-
-    @Override
-    public void close() throws IOException {
-        if (!closed.compareAndSet(false, true)) {
-            return;
-        }
-        link.close();
-    }
 }

@@ -5,13 +5,9 @@ import java.time.Duration;
 import java.util.Objects;
 
 /** A TCP connection (TCP_NODELAY) through the native library, used by the socketcand transport. */
-public final class TcpLink implements ByteLink {
-    private final NativeHandle handle;
-    private final String name;
-
-    private TcpLink(NativeHandle handle, String name) {
-        this.handle = handle;
-        this.name = name;
+public final class TcpLink extends NativeByteLink {
+    private TcpLink(long handle, String name) {
+        super(handle, name);
     }
 
     /**
@@ -27,27 +23,6 @@ public final class TcpLink implements ByteLink {
         Objects.requireNonNull(host, "host");
         NativeLibrary.load();
         long h = NativeBridge.tcpConnect(host, port, NativeHandle.millis(timeout));
-        String name = host + ":" + port;
-        return new TcpLink(new NativeHandle(h, name), name);
-    }
-
-    @Override
-    public int read(byte[] buf, int off, int len, Duration timeout) throws IOException {
-        return handle.read(buf, off, len, timeout);
-    }
-
-    @Override
-    public void write(byte[] data, int off, int len, Duration timeout) throws IOException {
-        handle.write(data, off, len, timeout);
-    }
-
-    @Override
-    public String name() {
-        return name;
-    }
-
-    @Override
-    public void close() throws IOException {
-        handle.close();
+        return new TcpLink(h, host + ":" + port);
     }
 }

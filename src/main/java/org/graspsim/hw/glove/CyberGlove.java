@@ -7,6 +7,7 @@ import java.util.Objects;
 import org.graspsim.hw.ByteLink;
 import org.graspsim.hw.HardwareProtocolException;
 import org.graspsim.hw.HardwareTimeoutException;
+import org.graspsim.hw.LinkReader;
 import org.graspsim.hw.SerialPort;
 
 /**
@@ -52,9 +53,7 @@ public final class CyberGlove implements AutoCloseable {
 
     private final ByteLink link;
     private final Settings settings;
-    private final byte[] chunk = new byte[256];
-    private int chunkPos;
-    private int chunkLen;
+    private final LinkReader reader;
     private int sensorCount;
     private int connectStatus;
     private long garbage;
@@ -63,6 +62,7 @@ public final class CyberGlove implements AutoCloseable {
     private CyberGlove(ByteLink link, Settings settings) {
         this.link = link;
         this.settings = settings;
+        this.reader = new LinkReader(link, 256);
     }
 
     /**
@@ -348,7 +348,7 @@ public final class CyberGlove implements AutoCloseable {
     /** Skips bytes until one of the given characters; returns it. Skipped bytes are garbage. */
     private int skipTo(String wanted, long deadline) throws IOException {
         while (true) {
-            int b = nextByte(deadline);
+            int b = reader.next(deadline);
             if (b < 0) {
                 throw new HardwareTimeoutException(where() + ": reply timed out");
             }
@@ -362,7 +362,7 @@ public final class CyberGlove implements AutoCloseable {
     private byte[] readN(int n, long deadline) throws IOException {
         byte[] out = new byte[n];
         for (int i = 0; i < n; i++) {
-            int b = nextByte(deadline);
+            int b = reader.next(deadline);
             if (b < 0) {
                 throw new HardwareTimeoutException(
                         where() + ": reply cut off after " + i + " of " + n + " bytes: "
@@ -373,34 +373,14 @@ public final class CyberGlove implements AutoCloseable {
         return out;
     }
 
-    private int nextByte(long deadline) throws IOException {
-        while (chunkPos >= chunkLen) {
-            long left = deadline - System.nanoTime();
-            if (left <= 0) {
-                return -1;
-            }
-            chunkLen = link.read(chunk, 0, chunk.length, Duration.ofNanos(left));
-            chunkPos = 0;
-        }
-        return chunk[chunkPos++] & 0xFF;
-    }
-
     /** Discards buffered and immediately available input. */
     private void drain() throws IOException {
-        garbage += chunkLen - chunkPos;
-        chunkPos = chunkLen = 0;
-        int n;
-        while ((n = link.read(chunk, 0, chunk.length, Duration.ZERO)) > 0) {
-            garbage += n;
-        }
+        garbage += reader.drain(Duration.ZERO);
     }
 
     /** Discards input until the line has been quiet for the given time (not counted). */
     private void quietDrain(Duration quiet) throws IOException {
-        chunkPos = chunkLen = 0;
-        while (link.read(chunk, 0, chunk.length, quiet) > 0) {
-            // records still in flight after ^c
-        }
+        reader.drain(quiet); // records still in flight after ^c
     }
 
     private long deadline() {
