@@ -17,7 +17,8 @@ import org.graspsim.robot.Robot;
 import org.graspsim.robot.TestHand;
 import org.graspsim.robot.mock.MockRobot;
 import org.graspsim.robot.sim.SimulatedRobot;
-import org.graspsim.robot.sim.SimulationRunner;
+import org.graspsim.sim.RunnerSettings;
+import org.graspsim.sim.SimulationRunner;
 import org.graspsim.sim.devices.SimulatedWorld;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Tag;
@@ -95,7 +96,7 @@ class TeleoperationTest {
         // raw 178 = three quarters of 28..228: eq. 6.7 gives 0.75, eq. 6.8 0.75 * 90 deg
         emulator.control(values(178));
         try (Teleoperation t = new Teleoperation(glove::poll, "emulator", mapping, robot);
-                SimulationRunner runner = SimulationRunner.start(w.simulator(), 4)) {
+                SimulationRunner runner = SimulationRunner.start(w.simulator(), RunnerSettings.realTimeRunning().withSpeed(4))) {
             assertEquals(List.of(), t.routing().ignored());
             t.start(50);
             robot.sleep(1.5);

@@ -20,7 +20,8 @@ import org.graspsim.robot.examples.CloseHandProgram.JointResult;
 import org.graspsim.robot.examples.CloseHandProgram.Result;
 import org.graspsim.robot.mock.MockRobot;
 import org.graspsim.robot.real.ShadowHandRobot;
-import org.graspsim.robot.sim.SimulationRunner;
+import org.graspsim.sim.RunnerSettings;
+import org.graspsim.sim.SimulationRunner;
 import org.graspsim.sim.devices.SimulatedWorld;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
@@ -62,7 +63,7 @@ class CloseHandProgramTest {
         Map<String, Double> closed = common();
         closed.put("FFJ0", 120.0); // the coupled J1 + J2
         try (Robot robot = Robots.open("sim", Robots.Setup.defaults().withWorld(w));
-                SimulationRunner runner = SimulationRunner.start(w.simulator(), 4)) {
+                SimulationRunner runner = SimulationRunner.start(w.simulator(), RunnerSettings.realTimeRunning().withSpeed(4))) {
             Result r = new CloseHandProgram(robot, settings(closed)).run();
             assertReached(r, 0.3);
             assertEquals(0, r.open().joints().get(3).target(), 1e-9, "FFJ0 opens to 0");

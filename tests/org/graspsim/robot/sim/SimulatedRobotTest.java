@@ -15,6 +15,8 @@ import org.graspsim.robot.PidFactors;
 import org.graspsim.robot.RobotLinkException;
 import org.graspsim.robot.RobotUnavailableException;
 import org.graspsim.robot.TestHand;
+import org.graspsim.sim.RunnerSettings;
+import org.graspsim.sim.SimulationRunner;
 import org.graspsim.sim.Simulator;
 import org.graspsim.sim.devices.SimulatedWorld;
 import org.junit.jupiter.api.Test;
@@ -108,7 +110,7 @@ class SimulatedRobotTest {
     void sleepFollowsSimulatedTimeAndGivesUpWhenNothingSteps() throws Exception {
         SimulatedWorld w = TestHand.load(dir);
         SimulatedRobot r = SimulatedRobot.attach(w, "hand", Duration.ofMillis(300));
-        try (SimulationRunner runner = SimulationRunner.start(w.simulator(), 5)) {
+        try (SimulationRunner runner = SimulationRunner.start(w.simulator(), RunnerSettings.realTimeRunning().withSpeed(5))) {
             double t0 = r.time();
             long wall = System.nanoTime();
             r.sleep(0.5);
@@ -116,7 +118,7 @@ class SimulatedRobotTest {
             assertTrue(r.time() - t0 >= 0.5 - 1e-9, "slept " + (r.time() - t0));
             assertTrue(wallSeconds > 0.05 && wallSeconds < 0.6,
                     "at 5x real time 0.5 s take ~0.1 s, took " + wallSeconds);
-            assertTrue(runner.isRunning());
+            assertTrue(runner.isAlive());
         }
         long wall = System.nanoTime();
         RobotLinkException e = assertThrows(RobotLinkException.class, () -> r.sleep(1));

@@ -11,7 +11,8 @@ import org.graspsim.core.InputException;
 import org.graspsim.hw.glove.CyberGlove;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.sim.SimulatedRobot;
-import org.graspsim.robot.sim.SimulationRunner;
+import org.graspsim.sim.RunnerSettings;
+import org.graspsim.sim.SimulationRunner;
 import org.graspsim.sim.devices.SimulatedWorld;
 import org.graspsim.teleop.CalibrationFile;
 import org.graspsim.teleop.CalibrationProcedure;
@@ -150,14 +151,15 @@ final class TeleopCommand implements Callable<Integer> {
                             : " (not on this robot: " + teleop.routing().ignored() + ")");
             long start = System.nanoTime();
             long end = duration == null ? Long.MAX_VALUE : start + Math.round(duration * 1e9);
-            try (SimulationRunner runner = SimulationRunner.start(sw.simulator(), 1.0)) {
+            try (SimulationRunner runner = SimulationRunner.start(sw.simulator(), RunnerSettings.realTimeRunning().withSpeed(1.0))) {
                 teleop.start(rate);
                 long nextStatus = start + 1_000_000_000L;
                 while (System.nanoTime() < end) {
                     Thread.sleep(Math.max(1, Math.min(50, (end - System.nanoTime()) / 1_000_000)));
                     teleop.checkHealthy();
                     runner.failure().ifPresent(f -> {
-                        throw f;
+                        throw f instanceof RuntimeException r ? r
+                                : new IllegalStateException("the simulation stopped", f);
                     });
                     if (System.nanoTime() >= nextStatus) {
                         out.println(statusLine(robot, teleop, start));

@@ -52,6 +52,19 @@ public record RunnerSettings(
     }
 
     /**
+     * The same, with simulated time running a given factor faster than the wall clock.
+     *
+     * @param factor simulated seconds per wall second, &gt; 0 (1 is real time)
+     * @return the settings
+     */
+    public RunnerSettings withSpeed(double factor) {
+        Checks.positive(factor, "factor");
+        LongSupplier base = clock;
+        return new RunnerSettings(running, true, maxStepsPerWake,
+                () -> (long) (base.getAsLong() * factor));
+    }
+
+    /**
      * The same, with another clock and cap.
      *
      * @param wallClock the wall clock, ns
