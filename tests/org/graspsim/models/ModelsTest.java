@@ -334,10 +334,6 @@ class ModelsTest {
     }
 
     @Test
-    @org.junit.jupiter.api.Disabled("fails: a torque above J1's motor breaks through SumCoupling's"
-            + " moving limit (J1 jumps about 12 deg past J2 within one step while J1's range is"
-            + " the zero-width [J2, J2]); needs a fix in sim.devices.SumCoupling or"
-            + " physics.PhysicsBuilder.setHingeLimit, not in the model files")
     void j1StaysBelowJ2WhenATorqueAboveJ1sMotorFlexesTheDistalPhalanx() {
         SimulatedWorld w = hand();
         PhysicsJoint j1 = w.physics().joint("hand/mf/J1").orElseThrow();
@@ -353,11 +349,9 @@ class ModelsTest {
     // ---- the default world -------------------------------------------------------------------
 
     @Test
-    void defaultWorldLoadsInUnderASecondAndStandsStillFor10Seconds() {
-        long t0 = System.nanoTime();
+    void defaultWorldStandsStillFor10Seconds() {
+        // load time is measured by `graspsim check` and the benchmark, not asserted here
         SimulatedWorld w = SimulatedWorld.load(DEFAULT);
-        double loadSeconds = (System.nanoTime() - t0) / 1e9;
-        assertTrue(loadSeconds < 1.0, "loaded in " + loadSeconds + " s");
         Map<String, Vec3> start = new HashMap<>();
         for (PhysicsBody b : w.physics().bodies().values()) {
             if (!b.isStatic()) {
