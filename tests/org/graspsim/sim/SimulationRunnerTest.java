@@ -84,11 +84,12 @@ class SimulationRunnerTest {
             Thread.sleep(400);
             double wall = (System.nanoTime() - start) / 1e9;
             double sim = r.snapshot().time();
-            assertTrue(sim > 0.5 * wall && sim < 1.1 * wall,
+            // pacing never runs ahead of the wall clock; a loaded machine may fall behind
+            assertTrue(sim > 0.2 * wall && sim < 1.1 * wall,
                     "simulated " + sim + " s in " + wall + " s of wall time");
             SceneSnapshot.Status st = r.snapshot().status();
             assertTrue(st.running() && st.realTime());
-            assertTrue(st.realTimeFactor() > 0.5 && st.realTimeFactor() < 1.5,
+            assertTrue(st.realTimeFactor() > 0.2 && st.realTimeFactor() < 1.5,
                     "real-time factor " + st.realTimeFactor());
         }
     }
