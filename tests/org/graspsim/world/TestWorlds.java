@@ -100,7 +100,7 @@ public final class TestWorlds {
 
     public static InstanceSpec on(String name, String prototype, String parent, String connector) {
         ConnectionSpec c = new ConnectionSpec(Optional.ofNullable(parent),
-                Optional.ofNullable(connector), Optional.empty(), Optional.empty(), HERE);
+                Optional.ofNullable(connector), Optional.empty(), Optional.empty(), 0.0, HERE);
         return new InstanceSpec(name, prototype, Optional.empty(), Optional.empty(), List.of(c),
                 Optional.empty(), HERE);
     }

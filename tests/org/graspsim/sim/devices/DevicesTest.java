@@ -288,6 +288,41 @@ class DevicesTest {
                 Double.parseDouble(pid.getAttribute("output")));
     }
 
+    @Test
+    void initialJointPositionsPlaceTheChildAndAreRead() throws IOException {
+        SimulatedWorld w = load("""
+                <world>
+                  <config><gravity>0 0 0</gravity></config>
+                  <prototype name="base" static="true">
+                    <geometry type="box"><size>2 2 2</size></geometry>
+                    <connector type="hinge" name="c0"><position>1 0 0</position><limit>-90 90</limit></connector>
+                  </prototype>
+                  <prototype name="link">
+                    <geometry type="box"><size>10 1 1</size><mass>50</mass><position>5 0 0</position></geometry>
+                    <baseconnector type="hinge"/>
+                    <sensor type="jointangle" name="angle" connector="base"/>
+                    <actuator type="dynamicmotor" name="motor" connector="base"><maxtorque>0.5</maxtorque></actuator>
+                    <controller type="pid" name="pid" sensor="angle" actuator="motor"><kp>10</kp></controller>
+                  </prototype>
+                  <instance name="base" prototype="base"/>
+                  <instance name="link" prototype="link"><connectTo initial="30">base</connectTo></instance>
+                </world>
+                """);
+        PhysicsBody link = w.physics().body("link").orElseThrow();
+        // the link's centre, 5 cm along the turned x axis from the connector at x = 1
+        Vec3 expected = new Vec3(1 + 5 * Math.cos(Math.toRadians(30)), 5 * Math.sin(Math.toRadians(30)), 0);
+        assertTrue(link.pose().position().distance(expected) < 1e-4, "at " + link.pose().position());
+        assertEquals(30, w.devices().sensor("link/angle").orElseThrow().value(), 1e-4);
+        assertEquals(30, w.devices().controllers().get("link/pid").controller().setpoint(), 1e-4,
+                "the controller starts holding the initial angle");
+        w.simulator().step(1.0);
+        assertEquals(30, w.devices().sensor("link/angle").orElseThrow().value(), 0.05);
+        // the JBullet limit still engages at the true angles
+        w.devices().controllers().get("link/pid").controller().setSetpoint(120);
+        w.simulator().step(2.0);
+        assertEquals(90, w.devices().sensor("link/angle").orElseThrow().value(), 1.0);
+    }
+
     // ---- couplings -------------------------------------------------------------------------------
 
     /** base → l2 (joint J2) → l1 (joint J1), each 4 cm along +x, both with PID servos. */

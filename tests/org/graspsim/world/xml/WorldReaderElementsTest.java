@@ -201,7 +201,7 @@ class WorldReaderElementsTest {
         InstanceSpec distal = finger.instances().get(1);
         assertEquals(Optional.of(false), distal.isStatic());
         assertEquals(List.of(new ConnectionSpec(Optional.of("proximal"), Optional.of("c0"),
-                Optional.of("base"), Optional.of("J2"), distal.connections().get(0).where())),
+                Optional.of("base"), Optional.of("J2"), 0.0, distal.connections().get(0).where())),
                 distal.connections());
         ConnectorSpec tip = finger.connectors().get(0);
         assertEquals("tip", tip.name());

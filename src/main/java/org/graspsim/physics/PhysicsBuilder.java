@@ -280,7 +280,9 @@ public final class PhysicsBuilder {
         PhysicsBody child = bodies.get(plan.childBody());
         Pose jointFrame = jointFrame(plan);
         Pose inParent = parent.pose().inverse().times(jointFrame);
-        Pose inChild = child.pose().inverse().times(jointFrame);
+        // the child was placed turned by the initial position, so the frame it carries is the
+        // joint frame turned with it
+        Pose inChild = child.pose().inverse().times(jointFrame).times(initialMove(plan));
         boolean kinematic = child.isKinematic();
         boolean fixedBoth = (parent.isStatic() || parent.isKinematic())
                 && (child.isStatic() || child.isKinematic());
@@ -293,6 +295,15 @@ public final class PhysicsBuilder {
             parent.rigidBody().setActivationState(CollisionObject.DISABLE_DEACTIVATION);
         }
         return new PhysicsJoint(plan, parent, child, inParent, inChild, c, kinematic);
+    }
+
+    /** The initial position as a move in the joint frame (z the axis). */
+    private static Pose initialMove(JointPlan plan) {
+        return switch (plan.type()) {
+            case HINGE -> new Pose(Vec3.ZERO, Quat.fromAxisAngleDegrees(Vec3.Z, plan.initial()));
+            case SLIDER -> Pose.of(new Vec3(0, 0, plan.initial()));
+            default -> Pose.IDENTITY;
+        };
     }
 
     /** The connector frame turned so that its z axis is the joint axis. */

@@ -12,7 +12,10 @@ import org.graspsim.core.SourceLocation;
  * @param connector the parent's connector; empty when the parent has exactly one free connector
  * @param childConnector this instance's connector; empty means its base connector, and then
  *     the child is placed so that the two frames coincide
- * @param jointName the joint's local name; empty gives {@code parent.connector}
+ * @param jointName the joint's local name; empty gives the child instance's path
+ * @param initial the joint's position at load (degrees for a hinge, cm for a slider): the child
+ *     is placed turned (or moved) by it about (along) the joint axis, and the joint reads it;
+ *     only for connections through the base connector; default 0
  * @param where where it was declared
  */
 public record ConnectionSpec(
@@ -20,4 +23,5 @@ public record ConnectionSpec(
         Optional<String> connector,
         Optional<String> childConnector,
         Optional<String> jointName,
+        double initial,
         SourceLocation where) {}

@@ -18,6 +18,7 @@ import org.graspsim.core.math.Vec3;
  * @param limit limits (degrees for hinges, cm for sliders), if any
  * @param parentConnector the parent's connector (as resolved through exports)
  * @param childConnector the child's connector (as resolved through exports)
+ * @param initial the joint's position at load (degrees or cm); {@code frame} is its zero
  * @param where the {@code <connectTo>} that made it
  */
 public record JointPlan(
@@ -30,4 +31,5 @@ public record JointPlan(
         Optional<Limit> limit,
         String parentConnector,
         String childConnector,
+        double initial,
         SourceLocation where) {}

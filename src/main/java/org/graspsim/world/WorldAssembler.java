@@ -172,8 +172,30 @@ public final class WorldAssembler {
         // child pose P such that P * (child connector frame relative to the child) = parent frame
         placedOn.put(c, parentConn.get());
         Pose childRelative = child.pose.inverse().times(childConn.get().frame);
-        Pose target = parentConn.get().frame.times(childRelative.inverse());
+        Pose target = parentConn.get().frame.times(initialMove(c, parentConn.get(), childConn.get()))
+                .times(childRelative.inverse());
         child.rebase(target.times(child.pose.inverse()));
+    }
+
+    /** The turn (hinge) or shift (slider) of an initial joint position, in the connector frame. */
+    private Pose initialMove(ConnectionSpec c, Resolved parent, Resolved child) {
+        if (c.initial() == 0) {
+            return Pose.IDENTITY;
+        }
+        ConnectorSpec p = parent.decl;
+        Vec3 axis = (!p.axis().equals(Vec3.Z) || child.decl.axis().equals(Vec3.Z))
+                ? p.axis() : child.decl.axis();
+        return switch (p.type()) {
+            case HINGE -> new Pose(Vec3.ZERO, org.graspsim.core.math.Quat.fromAxisAngleDegrees(
+                    axis, c.initial()));
+            case SLIDER -> Pose.of(axis.normalized().times(c.initial()));
+            default -> {
+                error(c.where(), "initial=\"" + c.initial() + "\" needs a hinge or slider joint,"
+                        + " but '" + p.name() + "' of '" + parent.node.path + "' is "
+                        + p.type().xmlName());
+                yield Pose.IDENTITY;
+            }
+        };
     }
 
     private String baseName(Node child) {
@@ -330,6 +352,11 @@ public final class WorldAssembler {
         if (axis == null) {
             return;
         }
+        if (!base && c.initial() != 0) {
+            error(c.where(), "initial=\"...\" places the child, so it needs a connection through"
+                    + " the base connector (no childconnector)");
+            return;
+        }
         if (!base && pc.frame.position().distance(cc.frame.position()) > FRAME_TOLERANCE) {
             error(c.where(), String.format(java.util.Locale.ROOT, "connector frames of '%s' (%s)"
                     + " and '%s' (%s) are %.4f cm apart; a connection through a connector other"
@@ -347,7 +374,8 @@ public final class WorldAssembler {
             return;
         }
         MutableJoint j = new MutableJoint(name, p.type(), pc.node.path, cc.node.path, pc.frame,
-                axis, p.limit().or(ch::limit), pc.decl.name(), cc.decl.name(), c.where());
+                axis, p.limit().or(ch::limit), pc.decl.name(), cc.decl.name(), c.initial(),
+                c.where());
         joints.add(j);
         jointsByName.put(name, j);
         pc.node.jointAtConnector.put(pc.decl.name(), name);
@@ -593,11 +621,13 @@ public final class WorldAssembler {
         final Optional<Limit> limit;
         final String parentConnector;
         final String childConnector;
+        final double initial;
         final SourceLocation where;
 
         MutableJoint(String name, JointType type, String parentBody, String childBody,
                 Pose frame, Vec3 axis, Optional<Limit> limit, String parentConnector,
-                String childConnector, SourceLocation where) {
+                String childConnector, double initial, SourceLocation where) {
+            this.initial = initial;
             this.name = name;
             this.type = type;
             this.parentBody = parentBody;
@@ -612,7 +642,7 @@ public final class WorldAssembler {
 
         JointPlan toPlan() {
             return new JointPlan(name, type, parentBody, childBody, frame, axis, limit,
-                    parentConnector, childConnector, where);
+                    parentConnector, childConnector, initial, where);
         }
     }
 }

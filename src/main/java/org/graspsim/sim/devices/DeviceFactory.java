@@ -225,7 +225,11 @@ final class DeviceFactory {
                     + " must be > 0 (was " + vmax + ", " + amax + ")");
             return Optional.empty();
         }
-        return Optional.of(new KinematicMotor(d.name(), j, new TrapezoidalProfile(vmax, amax, 0)));
+        // the profile starts where the joint is at load (its initial position)
+        double start = j.type() == org.graspsim.world.JointType.HINGE ? Math.toDegrees(j.angle())
+                : j.position();
+        return Optional.of(new KinematicMotor(d.name(), j,
+                new TrapezoidalProfile(vmax, amax, start)));
     }
 
     // ---- controllers -------------------------------------------------------------------------

@@ -83,6 +83,7 @@ final class InstanceReader {
                 c.attribute("connector").map(String::strip),
                 c.attribute("childconnector").map(String::strip),
                 jointName,
+                c.attribute("initial").map(String::strip).map(Double::parseDouble).orElse(0.0),
                 c.where());
     }
 }
