@@ -17,8 +17,7 @@ class ScreenshotCommandTest {
     @Test
     void writesAPngOfTheRequestedSizeAfterTheSimulatedTime(@TempDir Path dir) throws Exception {
         Path png = dir.resolve("shots/default.png");
-        String world = Path.of(System.getProperty("graspsim.root", "."), "worlds/default.xml")
-                .toString();
+        String world = Path.of(System.getProperty("graspsim.root", "."), "tests/resources/view/table-objects.xml").toString();
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
         int code = Main.execute(new String[] {"screenshot", world, "--time", "0.2", "--out",

@@ -56,9 +56,10 @@ final class Scenes {
                 d.instances()));
     }
 
+    /** The work table with the test objects (tests/resources/view/table-objects.xml). */
     static AssembledWorld defaultWorld() {
         return WorldLoader.load(Path.of(System.getProperty("graspsim.root", "."),
-                "worlds/default.xml"));
+                "tests/resources/view/table-objects.xml"));
     }
 
     /** Simulates a world for some time and captures it. */

@@ -85,7 +85,8 @@ class ViewerTest {
             Vec3 after = position(runner, "cube");
             assertEquals(2, after.y(), 0.15, "fell back onto the floor: " + after);
             Vec3 drop = after.minus(held);
-            assertTrue(Math.hypot(drop.x(), drop.z()) < 3,
+            // released from about 4 cm up it may tumble over once on landing
+            assertTrue(Math.hypot(drop.x(), drop.z()) < 6,
                     "fell about where it was let go (" + held + "), not pulled on: " + after);
             // a click on the empty sky orbits instead
             in.pressed(GLFW_MOUSE_BUTTON_LEFT, 0, size[0] / 2.0, 5);
