@@ -48,6 +48,12 @@
       <version>${vecmath.version}</version>
     </dependency>
     <dependency>
+      <!-- plots: the control panel's live plot and the experiments' PNG figures -->
+      <groupId>org.jfree</groupId>
+      <artifactId>jfreechart</artifactId>
+      <version>1.5.6</version>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
       <version>${picocli.version}</version>
