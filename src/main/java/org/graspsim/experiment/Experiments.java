@@ -1,0 +1,40 @@
+package org.graspsim.experiment;
+
+import java.util.List;
+import org.graspsim.core.InputException;
+
+/** The experiments the command line offers, by name. */
+public final class Experiments {
+    private Experiments() {}
+
+    /**
+     * Every experiment, in the order of the thesis's chapter 7 sections they implement.
+     *
+     * @return new instances
+     */
+    public static List<Experiment> all() {
+        return List.of(new StepResponseExperiment());
+    }
+
+    /**
+     * The names.
+     *
+     * @return in {@link #all()} order
+     */
+    public static List<String> names() {
+        return all().stream().map(Experiment::name).toList();
+    }
+
+    /**
+     * An experiment by name.
+     *
+     * @param name e.g. "arm-swing"
+     * @return the experiment
+     * @throws InputException naming the valid names
+     */
+    public static Experiment byName(String name) {
+        return all().stream().filter(e -> e.name().equals(name)).findFirst()
+                .orElseThrow(() -> new InputException("unknown experiment '" + name
+                        + "'; valid: " + String.join(", ", names())));
+    }
+}
