@@ -13,7 +13,7 @@ public final class Experiments {
      * @return new instances
      */
     public static List<Experiment> all() {
-        return List.of(new StepResponseExperiment());
+        return List.of(new StepResponseExperiment(), new ArmSwingExperiment());
     }
 
     /**
