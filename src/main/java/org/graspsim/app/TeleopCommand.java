@@ -17,7 +17,10 @@ import org.graspsim.sim.devices.SimulatedWorld;
 import org.graspsim.teleop.CalibrationFile;
 import org.graspsim.teleop.CalibrationProcedure;
 import org.graspsim.teleop.GloveCalibration;
+import org.graspsim.teleop.CalibratedMatrixMapping;
 import org.graspsim.teleop.GloveMapping;
+import org.graspsim.teleop.MatrixGloveMapping;
+import org.graspsim.teleop.TargetMapping;
 import org.graspsim.teleop.StandardGloveJoints;
 import org.graspsim.teleop.Teleoperation;
 import picocli.CommandLine.Command;
@@ -54,6 +57,11 @@ final class TeleopCommand implements Callable<Integer> {
             description = "the calibration file to teleoperate with")
     private Path calibration;
 
+    @Option(names = "--matrix", paramLabel = "FILE",
+            description = "map with Shadow's 22 x 20 matrix (22 rows of 20 numbers, degrees per"
+                    + " full-scale sensor) on the calibrated sensors, instead of eq. 6.8")
+    private Path matrix;
+
     @Option(names = "--calibrate", paramLabel = "FILE",
             description = "record a calibration and save it to FILE instead of teleoperating")
     private Path calibrate;
@@ -78,7 +86,7 @@ final class TeleopCommand implements Callable<Integer> {
         checkArguments();
         SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
         SimulatedRobot robot = SimulatedRobot.attach(sw, root);
-        GloveMapping mapping = calibrate == null ? loadCalibration() : null;
+        TargetMapping mapping = calibrate == null ? loadMapping() : null;
         PrintWriter out = spec.commandLine().getOut();
         try (CyberGlove glove = openGlove()) {
             if (calibrate != null) {
@@ -107,6 +115,19 @@ final class TeleopCommand implements Callable<Integer> {
             throw new ParameterException(spec.commandLine(), "teleoperation needs"
                     + " --calibration FILE; record one first with --calibrate FILE");
         }
+    }
+
+    /** Eq. 6.8 from the calibration file, or Shadow's matrix on the calibrated sensors. */
+    private TargetMapping loadMapping() throws IOException {
+        GloveMapping m = loadCalibration();
+        if (matrix == null) {
+            return m;
+        }
+        if (!Files.isRegularFile(matrix)) {
+            throw new InputException(matrix + ": no such mapping matrix file");
+        }
+        return new CalibratedMatrixMapping(m.calibration(),
+                MatrixGloveMapping.load(matrix, true, false));
     }
 
     private GloveMapping loadCalibration() throws IOException {
@@ -142,7 +163,7 @@ final class TeleopCommand implements Callable<Integer> {
         return Main.OK;
     }
 
-    private int teleoperate(CyberGlove glove, GloveMapping mapping, SimulatedWorld sw,
+    private int teleoperate(CyberGlove glove, TargetMapping mapping, SimulatedWorld sw,
             SimulatedRobot robot, PrintWriter out) throws InterruptedException {
         Teleoperation teleop = new Teleoperation(glove::poll, device, mapping, robot);
         try {

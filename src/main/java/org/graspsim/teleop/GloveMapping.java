@@ -15,7 +15,8 @@ import org.graspsim.hw.glove.GloveSample;
  * @param calibration the per-sensor full scale
  * @param joints the joint mappings, at most one per joint name
  */
-public record GloveMapping(GloveCalibration calibration, List<JointMapping> joints) {
+public record GloveMapping(GloveCalibration calibration, List<JointMapping> joints)
+        implements TargetMapping {
     /** Validates and copies. */
     public GloveMapping {
         Objects.requireNonNull(calibration, "calibration");
@@ -35,6 +36,12 @@ public record GloveMapping(GloveCalibration calibration, List<JointMapping> join
      * @return joint name → target in degrees, in mapping order; joints whose sensor the glove
      *     lacks or calibration never saw are left out
      */
+    @Override
+    public List<String> jointNames() {
+        return joints.stream().map(JointMapping::joint).toList();
+    }
+
+    @Override
     public Map<String, Double> targets(GloveSample sample) {
         Map<String, Double> out = new LinkedHashMap<>();
         for (JointMapping j : joints) {

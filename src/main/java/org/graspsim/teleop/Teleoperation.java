@@ -36,7 +36,7 @@ public final class Teleoperation implements AutoCloseable {
 
     private final GloveSource glove;
     private final String gloveName;
-    private final GloveMapping mapping;
+    private final TargetMapping mapping;
     private final Robot robot;
     private final TargetRouting routing;
     private final AtomicLong samples = new AtomicLong();
@@ -50,16 +50,16 @@ public final class Teleoperation implements AutoCloseable {
      *
      * @param glove the glove
      * @param gloveName the glove's name for messages, e.g. its device path
-     * @param mapping calibration and joint mapping
+     * @param mapping calibration and joint mapping (eq. 6.8, or Shadow's matrix)
      * @param robot the robot to drive
      */
-    public Teleoperation(GloveSource glove, String gloveName, GloveMapping mapping, Robot robot) {
+    public Teleoperation(GloveSource glove, String gloveName, TargetMapping mapping,
+            Robot robot) {
         this.glove = Objects.requireNonNull(glove, "glove");
         this.gloveName = Objects.requireNonNull(gloveName, "gloveName");
         this.mapping = Objects.requireNonNull(mapping, "mapping");
         this.robot = Objects.requireNonNull(robot, "robot");
-        this.routing = new TargetRouting(robot,
-                mapping.joints().stream().map(JointMapping::joint).toList());
+        this.routing = new TargetRouting(robot, mapping.jointNames());
     }
 
     /**
