@@ -1,6 +1,7 @@
 package org.graspsim.app;
 
 import java.io.PrintWriter;
+import java.nio.file.Path;
 import org.graspsim.core.GraspsimException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -31,6 +32,27 @@ public final class Main implements Runnable {
         throw new CommandLine.ParameterException(spec.commandLine(),
                 "missing command: try 'graspsim run worlds/default.xml --duration 2' or"
                         + " 'graspsim --help'");
+    }
+
+    /** The world the main job runs: worlds/default.xml below {@code -Dgraspsim.home}. */
+    static String defaultWorld() {
+        return Path.of(System.getProperty("graspsim.home", "."), "worlds", "default.xml")
+                .toString();
+    }
+
+    /**
+     * The main job when no verb is given: the GUI on the default world where a display exists,
+     * otherwise a headless run of it.
+     */
+    static String[] mainJob(PrintWriter err) {
+        String display = System.getenv("DISPLAY");
+        if (display != null && !display.isBlank()) {
+            return new String[] {"gui", defaultWorld()};
+        }
+        err.println("graspsim: no display (DISPLAY is not set), so the default world runs"
+                + " headless for 10 s; 'graspsim gui " + defaultWorld() + "' opens the viewer"
+                + " where a display exists");
+        return new String[] {"run", defaultWorld(), "--duration", "10"};
     }
 
     /**
@@ -64,7 +86,7 @@ public final class Main implements Runnable {
             ex.printStackTrace(commandLine.getErr());
             return INTERNAL_ERROR;
         });
-        int code = cl.execute(args);
+        int code = cl.execute(args.length == 0 ? mainJob(err) : args);
         out.flush();
         err.flush();
         return code;
