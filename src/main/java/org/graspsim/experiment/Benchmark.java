@@ -150,7 +150,10 @@ public final class Benchmark {
         LogChannels channels = one.summary().channels();
         long steps = Math.round(settings.recordingSeconds() * 500);
         MemoryMXBean mem = ManagementFactory.getMemoryMXBean();
-        Path log = settings.scratch().resolve("recording.xml");
+        // the recording goes to /dev/null where there is one: the figure is the writer's memory,
+        // and ten minutes of the full default world are gigabytes on disk
+        Path devNull = Path.of("/dev/null");
+        Path log = Files.isWritable(devNull) ? devNull : settings.scratch().resolve("recording.xml");
         long before = usedAfterGc(mem);
         long peak = before;
         try (LogWriter writer = LogWriter.create(log, "bench", 0.002, 1, channels, 1)) {
@@ -163,9 +166,12 @@ public final class Benchmark {
             }
         }
         try {
-            progress.printf(Locale.ROOT, "  recording: %d steps, %.0f MB on disk%n", steps,
-                    Files.size(log) / 1e6);
-            Files.deleteIfExists(log);
+            double perStep = (double) Files.size(probe) / Math.max(1, one.steps().size());
+            progress.printf(Locale.ROOT, "  recording: %d steps, about %.0f MB as a file%n", steps,
+                    perStep * steps / 1e6);
+            if (!log.equals(devNull)) {
+                Files.deleteIfExists(log);
+            }
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }
