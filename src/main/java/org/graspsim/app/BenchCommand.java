@@ -37,6 +37,10 @@ final class BenchCommand implements Callable<Integer> {
             description = "simulated seconds per speed run (default ${DEFAULT-VALUE})")
     private double seconds;
 
+    @Option(names = "--recording-seconds", paramLabel = "S",
+            description = "length of the recording whose memory is measured (default 600)")
+    private Double recordingSeconds;
+
     @Option(names = "--quick", description = "3 runs of 1 s and a 1-minute recording")
     private boolean quick;
 
@@ -61,7 +65,8 @@ final class BenchCommand implements Callable<Integer> {
         Path scratch = Files.createTempDirectory("graspsim-bench");
         PrintWriter o = spec.commandLine().getOut();
         Benchmark.Settings s = new Benchmark.Settings(freeWorld, contactWorld,
-                quick ? 3 : runs, quick ? 1 : seconds, quick ? 60 : 600, scratch);
+                quick ? 3 : runs, quick ? 1 : seconds,
+                recordingSeconds != null ? recordingSeconds : quick ? 60 : 600, scratch);
         List<Benchmark.Metric> metrics = new Benchmark(s, o).run();
         o.printf(Locale.ROOT, "%-32s %14s  %-4s %s%n", "metric", "value", "unit", "what");
         for (Benchmark.Metric m : metrics) {
