@@ -1,6 +1,7 @@
 package org.graspsim.app;
 
 import java.io.PrintWriter;
+import java.nio.file.Path;
 import org.graspsim.core.GraspsimException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -34,6 +35,27 @@ public final class Main implements Runnable {
                         + " 'graspsim --help'");
     }
 
+    /** The world the main job runs: worlds/default.xml below {@code -Dgraspsim.home}. */
+    static String defaultWorld() {
+        return Path.of(System.getProperty("graspsim.home", "."), "worlds", "default.xml")
+                .toString();
+    }
+
+    /**
+     * The main job when no verb is given: the GUI on the default world where a display exists,
+     * otherwise a headless run of it.
+     */
+    static String[] mainJob(PrintWriter err) {
+        String display = System.getenv("DISPLAY");
+        if (display != null && !display.isBlank()) {
+            return new String[] {"gui", defaultWorld()};
+        }
+        err.println("graspsim: no display (DISPLAY is not set), so the default world runs"
+                + " headless for 10 s; 'graspsim gui " + defaultWorld() + "' opens the viewer"
+                + " where a display exists");
+        return new String[] {"run", defaultWorld(), "--duration", "10"};
+    }
+
     /**
      * Runs the command line and exits with its code.
      *
@@ -65,7 +87,7 @@ public final class Main implements Runnable {
             ex.printStackTrace(commandLine.getErr());
             return INTERNAL_ERROR;
         });
-        int code = cl.execute(args);
+        int code = cl.execute(args.length == 0 ? mainJob(err) : args);
         out.flush();
         err.flush();
         return code;
