@@ -13,7 +13,8 @@ public final class Experiments {
      * @return new instances
      */
     public static List<Experiment> all() {
-        return List.of(new StepResponseExperiment(), new ArmSwingExperiment());
+        return List.of(new StepResponseExperiment(), new ArmSwingExperiment(),
+                new SpeedExperiment());
     }
 
     /**

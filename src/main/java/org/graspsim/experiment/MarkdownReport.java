@@ -14,6 +14,8 @@ final class MarkdownReport {
     private final List<String> files;
     private final double wallSeconds;
     private final Outcome outcome;
+    private final double loadAverage = java.lang.management.ManagementFactory
+            .getOperatingSystemMXBean().getSystemLoadAverage();
 
     MarkdownReport(Experiment experiment, ExperimentSettings settings, List<ResultRow> rows,
             Map<Integer, String> criteria, List<String> notes, List<String> files,
@@ -32,10 +34,17 @@ final class MarkdownReport {
         StringBuilder b = new StringBuilder();
         b.append("# graspsim experiment `").append(experiment.name()).append("`\n\n");
         b.append(experiment.title()).append("\n\n");
-        b.append(String.format(Locale.ROOT, "%s sweep; %.1f s wall time; Java %s, %d cores.%n%n",
+        int cores = Runtime.getRuntime().availableProcessors();
+        b.append(String.format(Locale.ROOT, "%s sweep; %.1f s wall time; Java %s, %d cores,"
+                + " load average %.1f at the end.%n%n",
                 settings.quick() ? "Quick (reduced, `--quick`)" : "Full",
-                wallSeconds, System.getProperty("java.version"),
-                Runtime.getRuntime().availableProcessors()));
+                wallSeconds, System.getProperty("java.version"), cores, loadAverage));
+        if (loadAverage > cores) {
+            b.append("*The machine was busy with other work (load average above the number of"
+                    + " cores): wall-clock figures such as real-time factors are lower than on"
+                    + " an idle machine; the simulation results themselves do not depend on"
+                    + " it.*\n\n");
+        }
         b.append("**Verdict: ").append(switch (outcome) {
             case PASSED -> "PASS** — every criterion is met.";
             case FAILED -> "FAIL** — at least one criterion is missed.";
