@@ -33,10 +33,14 @@ final class ResultsFiles {
     }
 
     static Run quick(String name, Path dir) {
+        return quick(name, dir, WORLDS);
+    }
+
+    static Run quick(String name, Path dir, Path worlds) {
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
         int code = Main.execute(new String[] {"experiment", name, "--quick", "--out",
-            dir.toString(), "--worlds", WORLDS.toString()}, new PrintWriter(out),
+            dir.toString(), "--worlds", worlds.toString()}, new PrintWriter(out),
                 new PrintWriter(err));
         return new Run(code, out.toString(), err.toString(), dir);
     }

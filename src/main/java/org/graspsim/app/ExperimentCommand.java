@@ -21,7 +21,7 @@ import picocli.CommandLine.Spec;
                 + " DIR: the data as CSV, PNG plots, report.md (graspsim's numbers beside the"
                 + " thesis's, pass or fail against the criteria) and results.csv (experiment,"
                 + "parameter,setting,value,unit,thesis_value,pass).",
-            "Experiments: step-response, arm-swing, speed.",
+            "Experiments: step-response, arm-swing, speed, grasp-slip.",
             "Exit codes: 0 every criterion passes; 1 a criterion fails or could not be run"
                 + " (a world it needs does not exist yet); 2 bad input."})
 final class ExperimentCommand implements Callable<Integer> {

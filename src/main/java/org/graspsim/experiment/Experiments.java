@@ -14,7 +14,7 @@ public final class Experiments {
      */
     public static List<Experiment> all() {
         return List.of(new StepResponseExperiment(), new ArmSwingExperiment(),
-                new SpeedExperiment());
+                new SpeedExperiment(), new GraspSlipExperiment());
     }
 
     /**
