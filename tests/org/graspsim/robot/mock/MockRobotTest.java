@@ -6,10 +6,12 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.time.Duration;
+import java.util.List;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.JointController;
 import org.graspsim.robot.PidFactors;
 import org.graspsim.robot.RobotLinkException;
+import org.graspsim.robot.Sensor;
 import org.graspsim.robot.ShadowJoints;
 import org.junit.jupiter.api.Test;
 
@@ -73,5 +75,27 @@ class MockRobotTest {
         assertTrue(m.time() >= 0.05);
         m.close();
         assertThrows(RobotLinkException.class, () -> m.requireJoint("FFJ1").target().set(1));
+    }
+
+    @Test
+    void sensorsAreNamedAfterTheirJointAndRejectBadTargetsByName() {
+        MockRobot m = MockRobot.shadowHand();
+        Joint j = m.requireJoint("FFJ3");
+        assertEquals(List.of("FFJ3 angle|mock model|deg", "FFJ3 target|mock model|deg",
+                "FFJ3 flexor pressure|mock model|mbar", "FFJ3 extensor pressure|mock model|mbar"),
+                j.sensors().stream().map(MockRobotTest::describe).toList());
+        assertEquals("MF_Touch|mock fingertip 1|raw", describe(m.tactileSensors().get(1)));
+        assertEquals(-15, j.limits().lower());
+        IllegalArgumentException nan = assertThrows(IllegalArgumentException.class,
+                () -> j.target().set(Double.NaN));
+        assertEquals("FFJ3 target must be finite, was NaN", nan.getMessage());
+        m.close();
+        RobotLinkException closed = assertThrows(RobotLinkException.class,
+                () -> j.controller().orElseThrow().setDeadband(1));
+        assertEquals("mock robot (24 joints) is closed", closed.getMessage());
+    }
+
+    private static String describe(Sensor s) {
+        return s.name() + "|" + s.source() + "|" + s.unit();
     }
 }

@@ -91,6 +91,17 @@ class ShadowHandRobotTest {
         start(transport, Duration.ofSeconds(3), "--spring-return", "16");
         assertEquals(24, robot.joints().size());
         Joint ffj3 = robot.requireJoint("FFJ3");
+        assertEquals(List.of("FFJ3 angle|SRSIM-CAN 0x042|deg",
+                "FFJ3 target|SRSIM-CAN 0x042 target echo|deg",
+                "FFJ3 flexor pressure|SRSIM-CAN 0x062|mbar",
+                "FFJ3 extensor pressure|SRSIM-CAN 0x062|mbar"),
+                ffj3.sensors().stream().map(s -> s.name() + "|" + s.source() + "|" + s.unit())
+                        .toList());
+        assertEquals("MF_Touch|SRSIM-CAN 0x0E1|raw", robot.tactileSensors().stream()
+                .map(s -> s.name() + "|" + s.source() + "|" + s.unit()).toList().get(1));
+        IllegalArgumentException nan = assertThrows(IllegalArgumentException.class,
+                () -> ffj3.target().set(Double.NaN));
+        assertEquals("FFJ3 target must be finite, was NaN", nan.getMessage());
         ffj3.target().set(60);
         awaitAngle(ffj3, 60, 0.05);
         assertEquals(60, ffj3.target().value(), 1e-9, "target echo");

@@ -126,4 +126,25 @@ class SimulatedRobotTest {
                 && e.getMessage().contains("for 300 ms"), e.getMessage());
         assertTrue((System.nanoTime() - wall) / 1e9 < 5, "gave up after the stall timeout");
     }
+
+    @Test
+    void sensorsSayWhereTheirValuesComeFrom() {
+        SimulatedWorld w = TestHand.load(dir);
+        SimulatedRobot r = SimulatedRobot.attach(w, "hand");
+        Joint ffj3 = r.requireJoint("FFJ3");
+        assertEquals(List.of("FFJ3 angle|hand/ffJ3|deg", "FFJ3 target|hand/ffJ3pid setpoint|deg"),
+                ffj3.sensors().stream().map(s -> s.name() + "|" + s.source() + "|" + s.unit())
+                        .toList());
+        assertEquals("FFJ3 (hand/ffJ3)", ffj3.toString());
+        assertEquals("hand/lfJ5motor command", r.requireJoint("LFJ5").target().source());
+        assertEquals("hand/ff/J0 target", r.requireJoint("FFJ0").target().source());
+        assertTrue(ffj3.flexorPressure().isEmpty() && ffj3.extensorPressure().isEmpty());
+        IllegalArgumentException nan = assertThrows(IllegalArgumentException.class,
+                () -> r.requireJoint("LFJ5").target().set(Double.POSITIVE_INFINITY));
+        assertEquals("LFJ5 target must be finite, was Infinity", nan.getMessage());
+        r.close();
+        RobotLinkException closed = assertThrows(RobotLinkException.class,
+                () -> ffj3.controller().orElseThrow().setEnabled(false));
+        assertEquals("simulated robot 'hand' (9 joints) is closed", closed.getMessage());
+    }
 }

@@ -5,18 +5,18 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
-import java.util.concurrent.ConcurrentHashMap;
-import java.util.concurrent.ConcurrentLinkedQueue;
 import org.graspsim.core.Checks;
+import org.graspsim.robot.BasicJoint;
+import org.graspsim.robot.BasicSensor;
+import org.graspsim.robot.BasicTarget;
+import org.graspsim.robot.CommandMailbox;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.JointController;
 import org.graspsim.robot.PidFactors;
 import org.graspsim.robot.Robot;
-import org.graspsim.robot.RobotLinkException;
 import org.graspsim.robot.Sensor;
 import org.graspsim.robot.ShadowJoints;
 import org.graspsim.robot.StepClock;
-import org.graspsim.robot.TargetSensor;
 import org.graspsim.world.Limit;
 
 /**
@@ -76,13 +76,11 @@ public final class MockRobot implements Robot {
     private final State[] states;
     private final List<Joint> joints;
     private final List<Sensor> tactiles;
-    private final Map<Integer, Double> pendingTargets = new ConcurrentHashMap<>();
-    private final ConcurrentLinkedQueue<Runnable> pendingSettings = new ConcurrentLinkedQueue<>();
+    private final CommandMailbox mailbox;
     private final Object advanceLock = new Object();
     private final StepClock clock;
     private double time;
     private volatile Snapshot snapshot;
-    private volatile boolean closed;
     private volatile Thread clockThread;
 
     private MockRobot(Map<String, Limit> jointLimits, Model model, Duration stallTimeout) {
@@ -90,18 +88,19 @@ public final class MockRobot implements Robot {
         this.names = List.copyOf(jointLimits.keySet());
         this.limits = List.copyOf(jointLimits.values());
         this.states = new State[names.size()];
+        this.mailbox = new CommandMailbox(description());
         List<Joint> js = new ArrayList<>();
         for (int i = 0; i < states.length; i++) {
             states[i] = new State();
             states[i].angle = ShadowJoints.clamp(0, limits.get(i));
             states[i].target = states[i].angle;
-            js.add(new MockJoint(i));
+            js.add(joint(i));
         }
         this.joints = List.copyOf(js);
         List<Sensor> ts = new ArrayList<>();
         for (int f = 0; f < FINGERTIPS.size(); f++) {
             int index = f;
-            ts.add(new Value(FINGERTIPS.get(f) + "_Touch", "mock fingertip " + f, "raw",
+            ts.add(new BasicSensor(FINGERTIPS.get(f) + "_Touch", "mock fingertip " + f, "raw",
                     () -> snapshot.tactile()[index]));
         }
         this.tactiles = List.copyOf(ts);
@@ -140,16 +139,7 @@ public final class MockRobot implements Robot {
     public void advance(double dt) {
         Checks.positive(dt, "dt");
         synchronized (advanceLock) {
-            for (Integer i : pendingTargets.keySet()) {
-                Double v = pendingTargets.remove(i);
-                if (v != null) {
-                    states[i].target = ShadowJoints.clamp(v, limits.get(i));
-                }
-            }
-            Runnable r;
-            while ((r = pendingSettings.poll()) != null) {
-                r.run();
-            }
+            mailbox.deliver((i, v) -> states[i].target = ShadowJoints.clamp(v, limits.get(i)));
             double fraction = 1 - Math.exp(-dt / model.tau());
             double maxStep = model.maxVelocity() * dt;
             for (State s : states) {
@@ -177,7 +167,7 @@ public final class MockRobot implements Robot {
         double dt = period.toNanos() / 1e9;
         Thread t = new Thread(() -> {
             long next = System.nanoTime();
-            while (!closed) {
+            while (!mailbox.isClosed()) {
                 next += period.toNanos();
                 long wait = next - System.nanoTime();
                 if (wait > 0) {
@@ -254,14 +244,12 @@ public final class MockRobot implements Robot {
 
     @Override
     public void checkHealthy() {
-        if (closed) {
-            throw new RobotLinkException(description() + " is closed", null);
-        }
+        mailbox.checkOpen();
     }
 
     @Override
     public void close() {
-        closed = true;
+        mailbox.close();
         clock.close();
         Thread t = clockThread;
         if (t != null) {
@@ -269,142 +257,65 @@ public final class MockRobot implements Robot {
         }
     }
 
-    private void command(Runnable r) {
-        checkHealthy();
-        pendingSettings.add(r);
+    private Joint joint(int index) {
+        String n = names.get(index);
+        return new BasicJoint(n, limits.get(index),
+                new BasicSensor(n + " angle", "mock model", "deg", () -> snapshot.angles()[index]),
+                new BasicTarget(n + " target", "mock model", "deg", () -> snapshot.targets()[index],
+                        degrees -> mailbox.postTarget(index, degrees)),
+                Optional.of(new BasicSensor(n + " flexor pressure", "mock model", "mbar",
+                        () -> pressure(snapshot.angles()[index], 1))),
+                Optional.of(new BasicSensor(n + " extensor pressure", "mock model", "mbar",
+                        () -> pressure(snapshot.angles()[index], -1))),
+                Optional.of(new MockController(index)));
     }
 
-    private final class MockJoint implements Joint {
+    private static double pressure(double angle, int sign) {
+        return Math.max(0, Math.min(4000, 2000 + sign * 20 * angle));
+    }
+
+    private final class MockController implements JointController {
         private final int index;
-        private final Sensor angle;
-        private final TargetSensor target;
-        private final Sensor flexor;
-        private final Sensor extensor;
-        private final JointController controller = new MockController();
 
-        MockJoint(int index) {
+        MockController(int index) {
             this.index = index;
-            String n = names.get(index);
-            this.angle = new Value(n + " angle", "mock model", "deg",
-                    () -> snapshot.angles()[index]);
-            this.flexor = new Value(n + " flexor pressure", "mock model", "mbar",
-                    () -> pressure(snapshot.angles()[index], 1));
-            this.extensor = new Value(n + " extensor pressure", "mock model", "mbar",
-                    () -> pressure(snapshot.angles()[index], -1));
-            this.target = new TargetSensor() {
-                @Override
-                public String name() {
-                    return n + " target";
-                }
-
-                @Override
-                public String source() {
-                    return "mock model";
-                }
-
-                @Override
-                public String unit() {
-                    return "deg";
-                }
-
-                @Override
-                public double value() {
-                    return snapshot.targets()[index];
-                }
-
-                @Override
-                public void set(double degrees) {
-                    Checks.finite(degrees, n + " target");
-                    checkHealthy();
-                    pendingTargets.put(index, degrees);
-                }
-            };
-        }
-
-        private static double pressure(double angle, int sign) {
-            return Math.max(0, Math.min(4000, 2000 + sign * 20 * angle));
         }
 
         @Override
-        public String name() {
-            return names.get(index);
+        public boolean supports(Feature feature) {
+            return true;
         }
 
         @Override
-        public Limit limits() {
-            return limits.get(index);
+        public boolean isEnabled() {
+            return snapshot.enabled()[index];
         }
 
         @Override
-        public Sensor angle() {
-            return angle;
+        public void setEnabled(boolean enabled) {
+            mailbox.postSetting(() -> states[index].enabled = enabled);
         }
 
         @Override
-        public TargetSensor target() {
-            return target;
+        public PidFactors pid() {
+            return snapshot.pid()[index];
         }
 
         @Override
-        public Optional<Sensor> flexorPressure() {
-            return Optional.of(flexor);
+        public void setPid(PidFactors factors) {
+            java.util.Objects.requireNonNull(factors, "factors");
+            mailbox.postSetting(() -> states[index].pid = factors);
         }
 
         @Override
-        public Optional<Sensor> extensorPressure() {
-            return Optional.of(extensor);
+        public double deadband() {
+            return snapshot.deadbands()[index];
         }
 
         @Override
-        public Optional<JointController> controller() {
-            return Optional.of(controller);
-        }
-
-        private final class MockController implements JointController {
-            @Override
-            public boolean supports(Feature feature) {
-                return true;
-            }
-
-            @Override
-            public boolean isEnabled() {
-                return snapshot.enabled()[index];
-            }
-
-            @Override
-            public void setEnabled(boolean enabled) {
-                command(() -> states[index].enabled = enabled);
-            }
-
-            @Override
-            public PidFactors pid() {
-                return snapshot.pid()[index];
-            }
-
-            @Override
-            public void setPid(PidFactors factors) {
-                java.util.Objects.requireNonNull(factors, "factors");
-                command(() -> states[index].pid = factors);
-            }
-
-            @Override
-            public double deadband() {
-                return snapshot.deadbands()[index];
-            }
-
-            @Override
-            public void setDeadband(double degrees) {
-                Checks.nonNegative(degrees, "deadband");
-                command(() -> states[index].deadband = degrees);
-            }
-        }
-    }
-
-    private record Value(String name, String source, String unit,
-            java.util.function.DoubleSupplier reader) implements Sensor {
-        @Override
-        public double value() {
-            return reader.getAsDouble();
+        public void setDeadband(double degrees) {
+            Checks.nonNegative(degrees, "deadband");
+            mailbox.postSetting(() -> states[index].deadband = degrees);
         }
     }
 }

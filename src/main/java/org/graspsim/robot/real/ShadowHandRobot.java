@@ -17,6 +17,9 @@ import org.graspsim.hw.can.SrsimJoint;
 import org.graspsim.hw.can.SrsimMessage.JointState;
 import org.graspsim.hw.can.SrsimMessage.MusclePressure;
 import org.graspsim.hw.can.SrsimParam;
+import org.graspsim.robot.BasicJoint;
+import org.graspsim.robot.BasicSensor;
+import org.graspsim.robot.BasicTarget;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.JointController;
 import org.graspsim.robot.PidFactors;
@@ -27,7 +30,6 @@ import org.graspsim.robot.RobotLinkException;
 import org.graspsim.robot.RobotUnavailableException;
 import org.graspsim.robot.Sensor;
 import org.graspsim.robot.ShadowJoints;
-import org.graspsim.robot.TargetSensor;
 import org.graspsim.world.Limit;
 
 /**
@@ -113,12 +115,12 @@ public final class ShadowHandRobot implements Robot {
         List<Joint> js = new ArrayList<>();
         for (SrsimJoint j : SrsimJoint.values()) {
             MusclePressure p = call(() -> link.pressure(j).orElseThrow(), "MUSCLE_PRESS");
-            js.add(new CanJoint(j, p.hasFlexor(), p.hasExtensor()));
+            js.add(joint(j, p.hasFlexor(), p.hasExtensor()));
         }
         this.joints = List.copyOf(js);
         List<Sensor> ts = new ArrayList<>();
         for (int f = 0; f < FINGERTIPS.size(); f++) {
-            ts.add(new Tactile(f));
+            ts.add(tactile(f));
         }
         this.tactiles = List.copyOf(ts);
     }
@@ -294,216 +296,117 @@ public final class ShadowHandRobot implements Robot {
         return call(() -> link.jointState(j).orElseThrow(), j + " JOINT_STATE");
     }
 
-    private final class CanJoint implements Joint {
+    private Joint joint(SrsimJoint joint, boolean hasFlexor, boolean hasExtensor) {
+        Limit limit = options.limits().get(joint.name());
+        String id = String.format("SRSIM-CAN 0x%03X", 0x040 + joint.index());
+        String pid = String.format("SRSIM-CAN 0x%03X", 0x060 + joint.index());
+        return new BasicJoint(joint.name(), limit,
+                new BasicSensor(joint + " angle", id, "deg", () -> state(joint).measuredDegrees()),
+                new BasicTarget(joint + " target", id + " target echo", "deg",
+                        () -> state(joint).targetDegrees(),
+                        degrees -> setTarget(joint, ShadowJoints.clamp(degrees, limit))),
+                hasFlexor ? Optional.of(new BasicSensor(joint + " flexor pressure", pid, "mbar",
+                        () -> pressure(joint, true))) : Optional.empty(),
+                hasExtensor ? Optional.of(new BasicSensor(joint + " extensor pressure", pid,
+                        "mbar", () -> pressure(joint, false))) : Optional.empty(),
+                Optional.of(new CanController(joint)));
+    }
+
+    private void setTarget(SrsimJoint joint, double clamped) {
+        call(() -> {
+            link.setTarget(joint, clamped);
+            return null;
+        }, joint + " SET_TARGET");
+    }
+
+    private double pressure(SrsimJoint joint, boolean flexorSide) {
+        MusclePressure p = call(() -> link.pressure(joint).orElseThrow(),
+                joint + " MUSCLE_PRESS");
+        if (flexorSide ? !p.hasFlexor() : !p.hasExtensor()) {
+            throw new RobotUnavailableException(description + ": " + joint
+                    + " now reports no " + (flexorSide ? "flexor" : "extensor") + " muscle");
+        }
+        return flexorSide ? p.flexorMbar() : p.extensorMbar();
+    }
+
+    private Sensor tactile(int fingertip) {
+        String name = FINGERTIPS.get(fingertip) + "_Touch";
+        return new BasicSensor(name, String.format("SRSIM-CAN 0x%03X", 0x0E0 + fingertip), "raw",
+                () -> call(() -> link.tactile(fingertip).orElseThrow(), name + " TACTILE"));
+    }
+
+    private final class CanController implements JointController {
         private final SrsimJoint joint;
-        private final Limit limit;
-        private final Sensor angle;
-        private final TargetSensor target;
-        private final Optional<Sensor> flexor;
-        private final Optional<Sensor> extensor;
-        private final JointController controller;
 
-        CanJoint(SrsimJoint joint, boolean hasFlexor, boolean hasExtensor) {
+        CanController(SrsimJoint joint) {
             this.joint = joint;
-            this.limit = options.limits().get(joint.name());
-            String id = String.format("SRSIM-CAN 0x%03X", 0x040 + joint.index());
-            this.angle = new Value(joint + " angle", id, "deg",
-                    () -> state(joint).measuredDegrees());
-            this.target = new Target(id);
-            String pid = String.format("SRSIM-CAN 0x%03X", 0x060 + joint.index());
-            this.flexor = hasFlexor ? Optional.of(new Value(joint + " flexor pressure", pid,
-                    "mbar", () -> pressure(true))) : Optional.empty();
-            this.extensor = hasExtensor ? Optional.of(new Value(joint + " extensor pressure",
-                    pid, "mbar", () -> pressure(false))) : Optional.empty();
-            this.controller = new CanController();
-        }
-
-        private double pressure(boolean flexorSide) {
-            MusclePressure p = call(() -> link.pressure(joint).orElseThrow(),
-                    joint + " MUSCLE_PRESS");
-            if (flexorSide ? !p.hasFlexor() : !p.hasExtensor()) {
-                throw new RobotUnavailableException(description + ": " + joint
-                        + " now reports no " + (flexorSide ? "flexor" : "extensor") + " muscle");
-            }
-            return flexorSide ? p.flexorMbar() : p.extensorMbar();
         }
 
         @Override
-        public String name() {
-            return joint.name();
+        public boolean supports(Feature feature) {
+            return feature != Feature.ENABLE;
         }
 
         @Override
-        public Limit limits() {
-            return limit;
+        public boolean isEnabled() {
+            throw noEnable();
         }
 
         @Override
-        public Sensor angle() {
-            return angle;
+        public void setEnabled(boolean enabled) {
+            throw noEnable();
+        }
+
+        private RobotUnavailableException noEnable() {
+            return new RobotUnavailableException(description + ": switching the controller"
+                    + " of " + joint + " on or off is not available: SRSIM-CAN v1 has no such"
+                    + " parameter (it has P, I, D, IMAX, DEADBAND, OFFSET, SHIFT, MAX)");
         }
 
         @Override
-        public TargetSensor target() {
-            return target;
+        public PidFactors pid() {
+            return new PidFactors(get(SrsimParam.P), get(SrsimParam.I), get(SrsimParam.D));
+        }
+
+        private int get(SrsimParam p) {
+            return call(() -> link.getParam(joint, p.id()), joint + " GET_PARAM " + p);
+        }
+
+        private void set(SrsimParam p, int value) {
+            call(() -> link.setParam(joint, p, value), joint + " SET_PARAM " + p);
         }
 
         @Override
-        public Optional<Sensor> flexorPressure() {
-            return flexor;
+        public void setPid(PidFactors f) {
+            int p = integer(f.p(), "P");
+            int i = integer(f.i(), "I");
+            int d = integer(f.d(), "D");
+            set(SrsimParam.P, p);
+            set(SrsimParam.I, i);
+            set(SrsimParam.D, d);
+        }
+
+        private int integer(double v, String what) {
+            if (v != Math.rint(v) || Math.abs(v) > Integer.MAX_VALUE) {
+                throw new IllegalArgumentException(description + ": " + joint + " " + what
+                        + " must be a raw firmware integer, was " + v);
+            }
+            return (int) v;
         }
 
         @Override
-        public Optional<Sensor> extensorPressure() {
-            return extensor;
+        public double deadband() {
+            return get(SrsimParam.DEADBAND) * options.deadbandDegreesPerUnit();
         }
 
         @Override
-        public Optional<JointController> controller() {
-            return Optional.of(controller);
-        }
-
-        private final class Target implements TargetSensor {
-            private final String id;
-
-            Target(String id) {
-                this.id = id;
+        public void setDeadband(double degrees) {
+            Checks.nonNegative(degrees, "deadband");
+            long raw = Math.round(degrees / options.deadbandDegreesPerUnit());
+            if (raw > Integer.MAX_VALUE) {
+                throw new IllegalArgumentException("deadband " + degrees + " deg is too large");
             }
-
-            @Override
-            public String name() {
-                return joint + " target";
-            }
-
-            @Override
-            public String source() {
-                return id + " target echo";
-            }
-
-            @Override
-            public String unit() {
-                return "deg";
-            }
-
-            @Override
-            public double value() {
-                return state(joint).targetDegrees();
-            }
-
-            @Override
-            public void set(double degrees) {
-                Checks.finite(degrees, joint + " target");
-                double clamped = ShadowJoints.clamp(degrees, limit);
-                call(() -> {
-                    link.setTarget(joint, clamped);
-                    return null;
-                }, joint + " SET_TARGET");
-            }
-        }
-
-        private final class CanController implements JointController {
-            @Override
-            public boolean supports(Feature feature) {
-                return feature != Feature.ENABLE;
-            }
-
-            @Override
-            public boolean isEnabled() {
-                throw noEnable();
-            }
-
-            @Override
-            public void setEnabled(boolean enabled) {
-                throw noEnable();
-            }
-
-            private RobotUnavailableException noEnable() {
-                return new RobotUnavailableException(description + ": switching the controller"
-                        + " of " + joint + " on or off is not available: SRSIM-CAN v1 has no such"
-                        + " parameter (it has P, I, D, IMAX, DEADBAND, OFFSET, SHIFT, MAX)");
-            }
-
-            @Override
-            public PidFactors pid() {
-                return new PidFactors(get(SrsimParam.P), get(SrsimParam.I), get(SrsimParam.D));
-            }
-
-            private int get(SrsimParam p) {
-                return call(() -> link.getParam(joint, p.id()), joint + " GET_PARAM " + p);
-            }
-
-            private void set(SrsimParam p, int value) {
-                call(() -> link.setParam(joint, p, value), joint + " SET_PARAM " + p);
-            }
-
-            @Override
-            public void setPid(PidFactors f) {
-                int p = integer(f.p(), "P");
-                int i = integer(f.i(), "I");
-                int d = integer(f.d(), "D");
-                set(SrsimParam.P, p);
-                set(SrsimParam.I, i);
-                set(SrsimParam.D, d);
-            }
-
-            private int integer(double v, String what) {
-                if (v != Math.rint(v) || Math.abs(v) > Integer.MAX_VALUE) {
-                    throw new IllegalArgumentException(description + ": " + joint + " " + what
-                            + " must be a raw firmware integer, was " + v);
-                }
-                return (int) v;
-            }
-
-            @Override
-            public double deadband() {
-                return get(SrsimParam.DEADBAND) * options.deadbandDegreesPerUnit();
-            }
-
-            @Override
-            public void setDeadband(double degrees) {
-                Checks.nonNegative(degrees, "deadband");
-                long raw = Math.round(degrees / options.deadbandDegreesPerUnit());
-                if (raw > Integer.MAX_VALUE) {
-                    throw new IllegalArgumentException("deadband " + degrees + " deg is too large");
-                }
-                set(SrsimParam.DEADBAND, (int) raw);
-            }
-        }
-    }
-
-    private final class Tactile implements Sensor {
-        private final int fingertip;
-
-        Tactile(int fingertip) {
-            this.fingertip = fingertip;
-        }
-
-        @Override
-        public String name() {
-            return FINGERTIPS.get(fingertip) + "_Touch";
-        }
-
-        @Override
-        public String source() {
-            return String.format("SRSIM-CAN 0x%03X", 0x0E0 + fingertip);
-        }
-
-        @Override
-        public String unit() {
-            return "raw";
-        }
-
-        @Override
-        public double value() {
-            return call(() -> link.tactile(fingertip).orElseThrow(), name() + " TACTILE");
-        }
-    }
-
-    private record Value(String name, String source, String unit,
-            java.util.function.DoubleSupplier reader) implements Sensor {
-        @Override
-        public double value() {
-            return reader.getAsDouble();
+            set(SrsimParam.DEADBAND, (int) raw);
         }
     }
 }

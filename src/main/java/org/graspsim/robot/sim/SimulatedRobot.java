@@ -9,8 +9,6 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
-import java.util.concurrent.ConcurrentHashMap;
-import java.util.concurrent.ConcurrentLinkedQueue;
 import org.graspsim.control.J0Split;
 import org.graspsim.control.JointCoupling;
 import org.graspsim.control.PidController;
@@ -18,15 +16,17 @@ import org.graspsim.control.PidGains;
 import org.graspsim.core.Checks;
 import org.graspsim.core.InputException;
 import org.graspsim.physics.PhysicsJoint;
+import org.graspsim.robot.BasicJoint;
+import org.graspsim.robot.BasicSensor;
+import org.graspsim.robot.BasicTarget;
+import org.graspsim.robot.CommandMailbox;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.JointController;
 import org.graspsim.robot.PidFactors;
 import org.graspsim.robot.Robot;
-import org.graspsim.robot.RobotLinkException;
 import org.graspsim.robot.RobotUnavailableException;
 import org.graspsim.robot.Sensor;
 import org.graspsim.robot.StepClock;
-import org.graspsim.robot.TargetSensor;
 import org.graspsim.sim.StepPhase;
 import org.graspsim.sim.devices.Actuator;
 import org.graspsim.sim.devices.ControllerBinding;
@@ -83,11 +83,9 @@ public final class SimulatedRobot implements Robot {
     private final List<LiveSensor> tactileDevices;
     private final List<Joint> joints;
     private final List<Sensor> tactiles;
-    private final Map<Integer, Double> pendingTargets = new ConcurrentHashMap<>();
-    private final ConcurrentLinkedQueue<Runnable> pendingSettings = new ConcurrentLinkedQueue<>();
+    private final CommandMailbox mailbox;
     private final StepClock clock;
     private volatile Snapshot snapshot;
-    private volatile boolean closed;
 
     private SimulatedRobot(SimulatedWorld world, String root, List<Drive> drives,
             List<LiveSensor> tactileDevices, List<String> tactileNames, Duration stallTimeout) {
@@ -95,15 +93,18 @@ public final class SimulatedRobot implements Robot {
         this.drives = drives;
         this.tactileDevices = tactileDevices;
         this.description = "simulated robot '" + root + "' (" + drives.size() + " joints)";
+        this.mailbox = new CommandMailbox(description);
         this.clock = new StepClock(description, world.simulator().time(), stallTimeout);
         List<Joint> js = new ArrayList<>();
         for (int i = 0; i < drives.size(); i++) {
-            js.add(new SimJoint(i));
+            js.add(joint(i));
         }
         this.joints = List.copyOf(js);
         List<Sensor> ts = new ArrayList<>();
         for (int i = 0; i < tactileDevices.size(); i++) {
-            ts.add(new TactileView(i, tactileNames.get(i), tactileDevices.get(i).name()));
+            int index = i;
+            ts.add(new BasicSensor(tactileNames.get(i), tactileDevices.get(i).name(), "N",
+                    () -> snapshot.tactile()[index]));
         }
         this.tactiles = List.copyOf(ts);
         this.snapshot = capture(world.simulator().time());
@@ -263,19 +264,10 @@ public final class SimulatedRobot implements Robot {
     // ---- the simulation thread -----------------------------------------------------------
 
     private void onStep(double time) {
-        if (closed) {
+        if (mailbox.isClosed()) {
             return;
         }
-        for (Integer i : pendingTargets.keySet()) {
-            Double v = pendingTargets.remove(i);
-            if (v != null) {
-                applyTarget(drives.get(i), v);
-            }
-        }
-        Runnable r;
-        while ((r = pendingSettings.poll()) != null) {
-            r.run();
-        }
+        mailbox.deliver((i, v) -> applyTarget(drives.get(i), v));
         snapshot = capture(time);
         clock.publish(time);
     }
@@ -380,198 +372,86 @@ public final class SimulatedRobot implements Robot {
 
     @Override
     public void checkHealthy() {
-        if (closed) {
-            throw new RobotLinkException(description + " is closed", null);
-        }
+        mailbox.checkOpen();
     }
 
     @Override
     public void close() {
-        closed = true;
+        mailbox.close();
         clock.close();
     }
 
-    private final class SimJoint implements Joint {
+    private Joint joint(int index) {
+        Drive d = drives.get(index);
+        String unit = d.joint() != null && d.joint().type() == JointType.SLIDER ? "cm" : "deg";
+        String targetSource = switch (d.kind()) {
+            case PID -> d.binding().name() + " setpoint";
+            case KINEMATIC -> d.motor().name() + " command";
+            case SUM -> d.sum().name() + " target";
+        };
+        return new BasicJoint(d.name(), d.limit(),
+                new BasicSensor(d.name() + " angle", d.path(), unit,
+                        () -> snapshot.angles()[index]),
+                new BasicTarget(d.name() + " target", targetSource, unit,
+                        () -> snapshot.targets()[index],
+                        degrees -> mailbox.postTarget(index, degrees)),
+                Optional.empty(), Optional.empty(),
+                d.kind() == Kind.PID ? Optional.of(new SimController(index)) : Optional.empty());
+    }
+
+    private final class SimController implements JointController {
         private final int index;
         private final Drive drive;
-        private final Sensor angle;
-        private final TargetSensor target;
-        private final Optional<JointController> controller;
 
-        SimJoint(int index) {
+        SimController(int index) {
             this.index = index;
             this.drive = drives.get(index);
-            String unit = drive.joint() != null && drive.joint().type() == JointType.SLIDER
-                    ? "cm" : "deg";
-            this.angle = new Value(drive.name() + " angle", drive.path(), unit,
-                    () -> snapshot.angles()[index]);
-            this.target = new Target();
-            this.controller = drive.kind() == Kind.PID ? Optional.of(new SimController())
-                    : Optional.empty();
         }
 
         @Override
-        public String name() {
-            return drive.name();
+        public boolean supports(Feature feature) {
+            return feature != Feature.DEADBAND;
         }
 
         @Override
-        public Limit limits() {
-            return drive.limit();
+        public boolean isEnabled() {
+            return snapshot.enabled()[index];
         }
 
         @Override
-        public Sensor angle() {
-            return angle;
+        public void setEnabled(boolean enabled) {
+            mailbox.postSetting(() -> controllerOf().setEnabled(enabled));
         }
 
         @Override
-        public TargetSensor target() {
-            return target;
+        public PidFactors pid() {
+            return snapshot.pid()[index];
         }
 
         @Override
-        public Optional<Sensor> flexorPressure() {
-            return Optional.empty();
+        public void setPid(PidFactors f) {
+            PidGains gains = PidGains.ofKpKiKd(f.p(), f.i(), f.d());
+            mailbox.postSetting(() -> controllerOf().setGains(gains));
+        }
+
+        private PidController controllerOf() {
+            return (PidController) drive.binding().controller();
         }
 
         @Override
-        public Optional<Sensor> extensorPressure() {
-            return Optional.empty();
+        public double deadband() {
+            throw unavailable();
         }
 
         @Override
-        public Optional<JointController> controller() {
-            return controller;
+        public void setDeadband(double degrees) {
+            throw unavailable();
         }
 
-        @Override
-        public String toString() {
-            return drive.name() + " (" + drive.path() + ")";
-        }
-
-        private final class Target implements TargetSensor {
-            @Override
-            public String name() {
-                return drive.name() + " target";
-            }
-
-            @Override
-            public String source() {
-                return switch (drive.kind()) {
-                    case PID -> drive.binding().name() + " setpoint";
-                    case KINEMATIC -> drive.motor().name() + " command";
-                    case SUM -> drive.sum().name() + " target";
-                };
-            }
-
-            @Override
-            public String unit() {
-                return angle.unit();
-            }
-
-            @Override
-            public double value() {
-                return snapshot.targets()[index];
-            }
-
-            @Override
-            public void set(double degrees) {
-                Checks.finite(degrees, drive.name() + " target");
-                checkHealthy();
-                pendingTargets.put(index, degrees);
-            }
-        }
-
-        private final class SimController implements JointController {
-            @Override
-            public boolean supports(Feature feature) {
-                return feature != Feature.DEADBAND;
-            }
-
-            @Override
-            public boolean isEnabled() {
-                return snapshot.enabled()[index];
-            }
-
-            @Override
-            public void setEnabled(boolean enabled) {
-                checkHealthy();
-                pendingSettings.add(() -> controllerOf().setEnabled(enabled));
-            }
-
-            @Override
-            public PidFactors pid() {
-                return snapshot.pid()[index];
-            }
-
-            @Override
-            public void setPid(PidFactors f) {
-                PidGains gains = PidGains.ofKpKiKd(f.p(), f.i(), f.d());
-                checkHealthy();
-                pendingSettings.add(() -> controllerOf().setGains(gains));
-            }
-
-            private PidController controllerOf() {
-                return (PidController) drive.binding().controller();
-            }
-
-            @Override
-            public double deadband() {
-                throw unavailable();
-            }
-
-            @Override
-            public void setDeadband(double degrees) {
-                throw unavailable();
-            }
-
-            private RobotUnavailableException unavailable() {
-                return new RobotUnavailableException("the deadband of " + drive.name()
-                        + " is not available on the simulator (thesis 4.6); it offers enable"
-                        + " and the PID factors");
-            }
-        }
-    }
-
-    /** A read-only view of one snapshot value. */
-    private record Value(String name, String source, String unit,
-            java.util.function.DoubleSupplier reader) implements Sensor {
-        @Override
-        public double value() {
-            return reader.getAsDouble();
-        }
-    }
-
-    private final class TactileView implements Sensor {
-        private final int index;
-        private final String name;
-        private final String device;
-
-        TactileView(int index, String name, String device) {
-            this.index = index;
-            this.name = name;
-            this.device = device;
-        }
-
-        @Override
-        public String name() {
-            return name;
-        }
-
-        @Override
-        public String source() {
-            return device;
-        }
-
-        @Override
-        public String unit() {
-            return "N";
-        }
-
-        @Override
-        public double value() {
-            return snapshot.tactile()[index];
+        private RobotUnavailableException unavailable() {
+            return new RobotUnavailableException("the deadband of " + drive.name()
+                    + " is not available on the simulator (thesis 4.6); it offers enable"
+                    + " and the PID factors");
         }
     }
 }

@@ -1,0 +1,20 @@
+package org.graspsim.robot;
+
+import java.util.function.DoubleSupplier;
+
+/**
+ * A read-only {@link Sensor} whose value comes from a reader: a published snapshot, the latest
+ * frame of a link. Thread safety is that of the reader.
+ *
+ * @param name e.g. "FFJ3 angle"
+ * @param source where the value comes from, e.g. "hand/ff/J3"
+ * @param unit e.g. "deg"
+ * @param reader gives the latest value in {@code unit}; may throw a {@link RobotException}
+ */
+public record BasicSensor(String name, String source, String unit, DoubleSupplier reader)
+        implements Sensor {
+    @Override
+    public double value() {
+        return reader.getAsDouble();
+    }
+}
