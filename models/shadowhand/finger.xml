@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- One finger of the Shadow Hand: FF, MF, RF and LF are instances of "shadowhand-finger"
+<!-- One finger of the Shadow Hand (PID gains: see hand.xml, Kp 50, Tn 0.2 s, integral clamp 0.05): FF, MF, RF and LF are instances of "shadowhand-finger"
      (thesis 6.1.2). Frame as in hand.xml: +y distal, +x towards the thumb side, the palm side
      is +z; flexion is positive about +x (URDF axis (1,0,0)).
 
@@ -49,21 +49,21 @@
       <maxtorque>0.5</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="J3pid" sensor="J3angle" actuator="J3motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.05</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <sensor type="jointangle" name="J2angle" joint="J2"/>
     <actuator type="dynamicmotor" name="J2motor" joint="J2">
       <maxtorque>0.35</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="J2pid" sensor="J2angle" actuator="J2motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.05</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <sensor type="jointangle" name="J1angle" joint="J1"/>
     <actuator type="dynamicmotor" name="J1motor" joint="J1">
       <maxtorque>0.25</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="J1pid" sensor="J1angle" actuator="J1motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.05</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <coupling type="sum" name="J0" first="J1" second="J2">
       <split>even</split>

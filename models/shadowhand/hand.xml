@@ -27,8 +27,15 @@
      at 7 cm, 0.55 N·m), finger base joints 0.3 N·m. Speeds are the URDF velocity limits
      (2 rad/s = 115 deg/s; 4 rad/s = 229 deg/s for THJ1, THJ3, THJ4, THJ5). PID: kp = 50 1/s
      (a 20 deg step reaches 90 % in about 0.2 s, limited by the speed; Shadow's specification says 0.2 s, thesis
-     7.2), no integral (the velocity motor holds a joint against a steady load by itself),
-     no derivative.
+     7.2), no derivative, and an integral term Tn = 0.2 s: the velocity motor alone does not
+     hold a joint against a steady load, because JBullet's iterative solver leaves a velocity
+     error each step (so the P term alone sags: 0.04 deg at WRJ2 upright, 1.6 deg at the J4
+     spread joints with the arm on the wall, at 80 iterations). The integral takes that load
+     up within about 1 s (the slow closed-loop pole of the velocity loop with Kp and Tn is at
+     about 5.6 1/s). Its sum is clamped (integratorlimit, deg*s) so that its command stays
+     small: 0.05 (at most 12.5 deg/s) for the finger and thumb joints, so that a 20 deg step
+     overshoots by less than 1 deg; 0.5 (125 deg/s) for the wrist and the J4 spread joints,
+     which carry the large loads of a horizontal hand (they overshoot more after a step).
 
      MASSES. The thesis's hand weighs about 4.2 kg with its centre of mass about 12 cm from
      the mounting plate (thesis 3.1); the part masses are estimates (thesis 6.5). The links
@@ -93,14 +100,14 @@
       <maxtorque>5</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="WRJ2pid" sensor="WRJ2angle" actuator="WRJ2motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.5</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <sensor type="jointangle" name="WRJ1angle" joint="WRJ1"/>
     <actuator type="dynamicmotor" name="WRJ1motor" joint="WRJ1">
       <maxtorque>3</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="WRJ1pid" sensor="WRJ1angle" actuator="WRJ1motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.5</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <!-- finger spread (J4) of FF, MF, RF, LF and the little finger's palm joint LFJ5 -->
     <sensor type="jointangle" name="FFJ4angle" joint="FFJ4"/>
@@ -108,35 +115,35 @@
       <maxtorque>0.3</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="FFJ4pid" sensor="FFJ4angle" actuator="FFJ4motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.5</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <sensor type="jointangle" name="MFJ4angle" joint="MFJ4"/>
     <actuator type="dynamicmotor" name="MFJ4motor" joint="MFJ4">
       <maxtorque>0.3</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="MFJ4pid" sensor="MFJ4angle" actuator="MFJ4motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.5</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <sensor type="jointangle" name="RFJ4angle" joint="RFJ4"/>
     <actuator type="dynamicmotor" name="RFJ4motor" joint="RFJ4">
       <maxtorque>0.3</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="RFJ4pid" sensor="RFJ4angle" actuator="RFJ4motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.5</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <sensor type="jointangle" name="LFJ4angle" joint="LFJ4"/>
     <actuator type="dynamicmotor" name="LFJ4motor" joint="LFJ4">
       <maxtorque>0.3</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="LFJ4pid" sensor="LFJ4angle" actuator="LFJ4motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.5</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <sensor type="jointangle" name="LFJ5angle" joint="LFJ5"/>
     <actuator type="dynamicmotor" name="LFJ5motor" joint="LFJ5">
       <maxtorque>0.5</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="LFJ5pid" sensor="LFJ5angle" actuator="LFJ5motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.05</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <!-- thumb base rotation THJ5 -->
     <sensor type="jointangle" name="THJ5angle" joint="THJ5"/>
@@ -144,7 +151,7 @@
       <maxtorque>0.8</maxtorque><maxvelocity>229</maxvelocity>
     </actuator>
     <controller type="pid" name="THJ5pid" sensor="THJ5angle" actuator="THJ5motor">
-      <kp>50</kp><outputlimit>229</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.05</integratorlimit><outputlimit>229</outputlimit>
     </controller>
   </prototype>
 

@@ -9,7 +9,7 @@
      proximal), J3 (proximal -> hub, 38 mm), J2 (hub -> middle, same point), J1 (middle ->
      distal, 32 mm, its frame turned -90 deg about the thumb's axis as in the URDF); the
      thumb tip is 27.5 mm beyond J1. DOC ranges: J4 0..70, J3 -12..12, J2 -40..40, J1 -15..90.
-     Torque limits: J4 0.8, J3 0.5, J2 0.5, J1 0.3 N·m; speeds 229 deg/s (4 rad/s) except J2
+     PID gains as in hand.xml (Kp 50, Tn 0.2 s, integral clamp 0.05). Torque limits: J4 0.8, J3 0.5, J2 0.5, J1 0.3 N·m; speeds 229 deg/s (4 rad/s) except J2
      115 deg/s (URDF). -->
 <library>
   <prototype name="shadowhand-thumb">
@@ -41,28 +41,28 @@
       <maxtorque>0.8</maxtorque><maxvelocity>229</maxvelocity>
     </actuator>
     <controller type="pid" name="J4pid" sensor="J4angle" actuator="J4motor">
-      <kp>50</kp><outputlimit>229</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.05</integratorlimit><outputlimit>229</outputlimit>
     </controller>
     <sensor type="jointangle" name="J3angle" joint="J3"/>
     <actuator type="dynamicmotor" name="J3motor" joint="J3">
       <maxtorque>0.5</maxtorque><maxvelocity>229</maxvelocity>
     </actuator>
     <controller type="pid" name="J3pid" sensor="J3angle" actuator="J3motor">
-      <kp>50</kp><outputlimit>229</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.05</integratorlimit><outputlimit>229</outputlimit>
     </controller>
     <sensor type="jointangle" name="J2angle" joint="J2"/>
     <actuator type="dynamicmotor" name="J2motor" joint="J2">
       <maxtorque>0.5</maxtorque><maxvelocity>115</maxvelocity>
     </actuator>
     <controller type="pid" name="J2pid" sensor="J2angle" actuator="J2motor">
-      <kp>50</kp><outputlimit>115</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.05</integratorlimit><outputlimit>115</outputlimit>
     </controller>
     <sensor type="jointangle" name="J1angle" joint="J1"/>
     <actuator type="dynamicmotor" name="J1motor" joint="J1">
       <maxtorque>0.3</maxtorque><maxvelocity>229</maxvelocity>
     </actuator>
     <controller type="pid" name="J1pid" sensor="J1angle" actuator="J1motor">
-      <kp>50</kp><outputlimit>229</outputlimit>
+      <kp>50</kp><tn>0.2</tn><integratorlimit>0.05</integratorlimit><outputlimit>229</outputlimit>
     </controller>
   </prototype>
 

@@ -388,10 +388,12 @@ class ModelsTest {
         }
         assertTrue(worstTurn <= 0.1, worstJoint + " turned " + worstTurn + " deg");
         assertTrue(worstMove <= 0.1, worstBody + " moved " + worstMove + " mm");
-        // the thumb tip sags elastically by about 0.18 mm in the first 0.2 s (the solver's
-        // joint error along the five thumb joints at 200 iterations) and then stays put; it is
-        // held to 0.2 mm, not the issue's 0.1 mm (300 iterations would meet 0.1 mm at 1.5x
-        // the cost)
+        // the thumb tip sags by about 0.18 mm in the first 0.2 s and then stays put. Its joint
+        // angles stay within 0.06 deg (the integral term holds them); the sag is JBullet's
+        // hinge error: THJ4's and THJ3's axes tilt by 0.13 and 0.09 deg against their parents
+        // (the orthogonal angular rows of the hinge, which the iterative solver leaves short
+        // across the light thumb hub). Controllers cannot take that up; it is held to 0.2 mm,
+        // not the issue's 0.1 mm (not met: see the issue 5 report)
         assertTrue(thumbTip <= 0.2, "thumb tip moved " + thumbTip + " mm");
     }
 
@@ -402,5 +404,94 @@ class ModelsTest {
             return b.prototypePose().transform(new Vec3(0, length, 0));
         }
         return b.pose().position();
+    }
+
+    // ---- the chapter 7 contact world and the mounted arms -------------------------------------
+
+    @Test
+    void contactWorldTouchesEveryFingertipAndStaysPutAt80Iterations() {
+        SimulatedWorld w = SimulatedWorld.load(Path.of("worlds/contact-fig7.2.xml"));
+        assertEquals(80, w.simulator().iterations(), "the thesis's solver iterations");
+        assertEquals(0.002, w.simulator().timestep(), 1e-12, "the thesis's 1/500 s");
+        Map<String, Vec3> start = new HashMap<>();
+        for (PhysicsBody b : w.physics().bodies().values()) {
+            if (!b.isStatic()) {
+                start.put(b.name(), watched(b));
+            }
+        }
+        double worstTip = 0;
+        double worstObject = 0;
+        Map<String, Integer> perFinger = new HashMap<>();
+        while (w.simulator().time() < 5.0 - 1e-9) {
+            w.simulator().step(0.5);
+            for (Map.Entry<String, Vec3> e : start.entrySet()) {
+                double d = watched(w.physics().body(e.getKey()).orElseThrow())
+                        .distance(e.getValue()) * 10;
+                if (e.getKey().startsWith("hand/")) {
+                    worstTip = Math.max(worstTip, d);
+                } else {
+                    worstObject = Math.max(worstObject, d);
+                }
+            }
+            perFinger.clear();
+            for (var c : w.physics().contacts()) {
+                String other = c.bodyA().equals("object") ? c.bodyB() : c.bodyA();
+                if ((c.bodyA().equals("object") || c.bodyB().equals("object"))
+                        && other.endsWith("/distal")) {
+                    perFinger.merge(other, 1, Integer::sum);
+                }
+            }
+        }
+        // each fingertip keeps touching the object: the thumb at 2 points (its pad's ridge),
+        // FF..LF at 6 to 8 (two facets of 2 to 4 points each); 28 in all at 5 s
+        for (String f : new String[] {"ff", "mf", "rf", "lf", "th"}) {
+            int n = perFinger.getOrDefault("hand/" + f + "/distal", 0);
+            assertTrue(n >= 2, f + " touches at " + n + " points: " + perFinger);
+        }
+        int total = perFinger.values().stream().mapToInt(Integer::intValue).sum();
+        assertTrue(total >= 20, "fingertip contacts: " + total + " " + perFinger);
+        // no explosion: the hand settles under gravity and against the object by under 0.6 mm
+        // (the thumb tip's solver sag, see defaultWorldStandsStill), the objects on the table
+        // by under 2 mm (the upright long cylinder rocks by 1.3 mm at 80 iterations)
+        assertTrue(worstTip < 0.6, "hand moved " + worstTip + " mm");
+        assertTrue(worstObject < 2, "an object moved " + worstObject + " mm");
+    }
+
+    @Test
+    void armOnTheWallAndFromTheCeilingHoldsTheHandOnceTheIntegralHasTakenTheLoad() {
+        for (String world : new String[] {"worlds/arm-wall.xml", "worlds/arm-ceiling.xml"}) {
+            SimulatedWorld w = SimulatedWorld.load(Path.of(world));
+            w.simulator().setIterations(80);
+            Map<String, Double> angles = new HashMap<>();
+            w.physics().joints().forEach((n, j) -> angles.put(n, j.angle()));
+            // the P term alone lets the spread joints of the horizontal hand sag by 1.6 deg in
+            // the first 50 ms; the integral brings every joint back within 1.5 s
+            w.simulator().step(1.5);
+            double worstTurn = 0;
+            String worstJoint = "";
+            for (Map.Entry<String, Double> e : angles.entrySet()) {
+                double d = Math.abs(Math.toDegrees(w.physics().joint(e.getKey()).orElseThrow()
+                        .angle() - e.getValue()));
+                if (d > worstTurn) {
+                    worstTurn = d;
+                    worstJoint = e.getKey();
+                }
+            }
+            assertTrue(worstTurn < 0.02, world + ": " + worstJoint + " off by " + worstTurn
+                    + " deg at 1.5 s");
+            Map<String, Vec3> settled = new HashMap<>();
+            for (PhysicsBody b : w.physics().bodies().values()) {
+                if (b.name().startsWith("hand/")) {
+                    settled.put(b.name(), watched(b));
+                }
+            }
+            w.simulator().step(1.5);
+            for (Map.Entry<String, Vec3> e : settled.entrySet()) {
+                double d = watched(w.physics().body(e.getKey()).orElseThrow())
+                        .distance(e.getValue()) * 10;
+                assertTrue(d <= 0.1, world + ": " + e.getKey() + " drifted " + d
+                        + " mm from 1.5 to 3 s");
+            }
+        }
     }
 }

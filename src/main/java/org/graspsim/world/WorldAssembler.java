@@ -42,9 +42,14 @@ public final class WorldAssembler {
     private final Map<String, MutableJoint> jointsByName = new HashMap<>();
     private final Map<String, SourceLocation> usedConnectors = new HashMap<>();
     private final Map<ConnectionSpec, Resolved> placedOn = new java.util.IdentityHashMap<>();
+    /** the start position each base connection was placed with */
+    private final Map<ConnectionSpec, Double> initials = new java.util.IdentityHashMap<>();
+    /** the world's {@code <pose>} by full joint name; entries are removed when used */
+    private final Map<String, InitialPosition> pose = new LinkedHashMap<>();
 
     private WorldAssembler(WorldDescription world) {
         this.world = world;
+        world.pose().forEach(p -> pose.put(p.joint(), p));
     }
 
     /**
@@ -61,6 +66,7 @@ public final class WorldAssembler {
     private AssembledWorld run() {
         Node root = new Node("", null, Pose.IDENTITY, null, 0);
         placeScope(root, world.instances());
+        reportUnusedPose();
         List<DevicePlan> devices = new ArrayList<>();
         for (Node n : allNodes) {
             devices.addAll(resolveDevices(n));
@@ -171,15 +177,63 @@ public final class WorldAssembler {
         }
         // child pose P such that P * (child connector frame relative to the child) = parent frame
         placedOn.put(c, parentConn.get());
+        double initial = initialPosition(owner, child, c);
+        initials.put(c, initial);
         Pose childRelative = child.pose.inverse().times(childConn.get().frame);
-        Pose target = parentConn.get().frame.times(initialMove(c, parentConn.get(), childConn.get()))
+        Pose target = parentConn.get().frame
+                .times(initialMove(c, initial, parentConn.get(), childConn.get()))
                 .times(childRelative.inverse());
         child.rebase(target.times(child.pose.inverse()));
     }
 
+    /**
+     * The start position of the joint a base connection makes: the world's {@code <pose>} entry
+     * for the joint's full name if there is one (it is then used up), else the connection's
+     * {@code initial}.
+     */
+    private double initialPosition(Node owner, Node child, ConnectionSpec c) {
+        InitialPosition p = pose.remove(jointName(owner, child, c, null));
+        return p == null ? c.initial() : p.value();
+    }
+
+    /**
+     * A joint's full name: {@code scope/name}, else the child instance's path, or {@code
+     * child.connector} for a connection through the (resolved) child connector {@code
+     * childConnector} (null for a base connection).
+     */
+    private static String jointName(Node owner, Node child, ConnectionSpec c,
+            String childConnector) {
+        String local = c.jointName().orElse(childConnector == null ? child.spec.name()
+                : child.spec.name() + "." + childConnector);
+        return owner.path.isEmpty() ? local : owner.path + "/" + local;
+    }
+
+    private void reportUnusedPose() {
+        for (InitialPosition p : pose.values()) {
+            String why = jointsByName.containsKey(p.joint())
+                    ? "joint '" + p.joint() + "' is made through a childconnector, which places"
+                            + " nothing; a start position needs a connection through the base"
+                            + " connector"
+                    : "<pose> names joint '" + p.joint() + "', which the world does not make;"
+                            + " write the full name (instance path and joint name, e.g."
+                            + " hand/ff/J3); closest: " + closestJoints(p.joint());
+            error(p.where(), why);
+        }
+    }
+
+    private String closestJoints(String name) {
+        String scope = name.contains("/") ? name.substring(0, name.lastIndexOf('/') + 1) : "";
+        List<String> near = jointsByName.keySet().stream()
+                .filter(k -> !scope.isEmpty() && k.startsWith(scope)).sorted().limit(12).toList();
+        if (near.isEmpty()) {
+            near = jointsByName.keySet().stream().sorted().limit(12).toList();
+        }
+        return near.isEmpty() ? "none" : String.join(", ", near);
+    }
+
     /** The turn (hinge) or shift (slider) of an initial joint position, in the connector frame. */
-    private Pose initialMove(ConnectionSpec c, Resolved parent, Resolved child) {
-        if (c.initial() == 0) {
+    private Pose initialMove(ConnectionSpec c, double initial, Resolved parent, Resolved child) {
+        if (initial == 0) {
             return Pose.IDENTITY;
         }
         ConnectorSpec p = parent.decl;
@@ -187,10 +241,10 @@ public final class WorldAssembler {
                 ? p.axis() : child.decl.axis();
         return switch (p.type()) {
             case HINGE -> new Pose(Vec3.ZERO, org.graspsim.core.math.Quat.fromAxisAngleDegrees(
-                    axis, c.initial()));
-            case SLIDER -> Pose.of(axis.normalized().times(c.initial()));
+                    axis, initial));
+            case SLIDER -> Pose.of(axis.normalized().times(initial));
             default -> {
-                error(c.where(), "initial=\"" + c.initial() + "\" needs a hinge or slider joint,"
+                error(c.where(), "initial=\"" + initial + "\" needs a hinge or slider joint,"
                         + " but '" + p.name() + "' of '" + parent.node.path + "' is "
                         + p.type().xmlName());
                 yield Pose.IDENTITY;
@@ -365,17 +419,15 @@ public final class WorldAssembler {
                     pc.frame.position().distance(cc.frame.position())));
             return;
         }
-        String local = c.jointName().orElse(
-                base ? child.spec.name() : child.spec.name() + "." + ch.name());
-        String name = owner.path.isEmpty() ? local : owner.path + "/" + local;
+        String name = jointName(owner, child, c, base ? null : ch.name());
         if (jointsByName.containsKey(name)) {
             error(c.where(), "duplicate joint name '" + name + "' (first made at "
                     + jointsByName.get(name).where + "); give this one another name=\"...\"");
             return;
         }
         MutableJoint j = new MutableJoint(name, p.type(), pc.node.path, cc.node.path, pc.frame,
-                axis, p.limit().or(ch::limit), pc.decl.name(), cc.decl.name(), c.initial(),
-                c.where());
+                axis, p.limit().or(ch::limit), pc.decl.name(), cc.decl.name(),
+                base ? initials.getOrDefault(c, c.initial()) : c.initial(), c.where());
         joints.add(j);
         jointsByName.put(name, j);
         pc.node.jointAtConnector.put(pc.decl.name(), name);

@@ -12,13 +12,28 @@ import java.util.Map;
  * @param config the configuration block
  * @param prototypes every prototype by name, in the order first declared
  * @param instances the top-level instances, in file order
+ * @param pose the start positions of {@code <pose>}, in file order (joint names unique)
  */
 public record WorldDescription(
         Path file, SimulationConfig config, Map<String, Prototype> prototypes,
-        List<InstanceSpec> instances) {
+        List<InstanceSpec> instances, List<InitialPosition> pose) {
     /** Copies the collections. */
     public WorldDescription {
         prototypes = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(prototypes));
         instances = List.copyOf(instances);
+        pose = List.copyOf(pose);
+    }
+
+    /**
+     * A world without a {@code <pose>}.
+     *
+     * @param file the world file
+     * @param config the configuration block
+     * @param prototypes every prototype by name
+     * @param instances the top-level instances
+     */
+    public WorldDescription(Path file, SimulationConfig config, Map<String, Prototype> prototypes,
+            List<InstanceSpec> instances) {
+        this(file, config, prototypes, instances, List.of());
     }
 }

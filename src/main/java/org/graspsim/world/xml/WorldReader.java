@@ -16,6 +16,7 @@ import java.util.Optional;
 import java.util.Set;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.SourceLocation;
+import org.graspsim.world.InitialPosition;
 import org.graspsim.world.InstanceSpec;
 import org.graspsim.world.Prototype;
 import org.graspsim.world.SimulationConfig;
@@ -72,6 +73,7 @@ public final class WorldReader {
         chain.push(worldFile);
         ConfigReader.Result config = null;
         List<InstanceSpec> instances = new ArrayList<>();
+        Map<String, InitialPosition> pose = new LinkedHashMap<>();
         for (XmlElement child : root.get().children()) {
             switch (child.name()) {
                 case "config" -> {
@@ -85,6 +87,7 @@ public final class WorldReader {
                 case "include" -> include(child);
                 case "prototype" -> prototype(child);
                 case "instance" -> instanceReader.read(child).ifPresent(instances::add);
+                case "pose" -> pose(child, pose);
                 default -> { } // the schema reported it
             }
         }
@@ -97,7 +100,35 @@ public final class WorldReader {
         problems.throwIfAny();
         return new WorldDescription(worldFile,
                 config == null ? SimulationConfig.defaults() : config.config(), prototypes,
-                instances);
+                instances, List.copyOf(pose.values()));
+    }
+
+    /** Reads a {@code <pose>}: start positions by full joint name, each joint at most once. */
+    private void pose(XmlElement p, Map<String, InitialPosition> pose) {
+        for (XmlElement j : p.children("joint")) {
+            Optional<String> name = j.attribute("name").map(String::strip);
+            Optional<Double> value = j.attribute("initial").map(String::strip).flatMap(v -> {
+                try {
+                    return Optional.of(Double.parseDouble(v)).filter(Double::isFinite);
+                } catch (NumberFormatException e) {
+                    return Optional.empty();
+                }
+            });
+            if (name.isEmpty() || name.get().isEmpty() || value.isEmpty()) {
+                if (!j.schemaInvalid()) {
+                    values.error(j.where(), "<joint> in <pose> needs name=\"full/joint/name\""
+                            + " and a finite initial=\"degrees or cm\"");
+                }
+                continue;
+            }
+            InitialPosition first = pose.get(name.get());
+            if (first != null) {
+                values.error(j.attributeWhere("name"), "joint '" + name.get() + "' is already"
+                        + " posed at " + first.where() + "; give each joint once");
+                continue;
+            }
+            pose.put(name.get(), new InitialPosition(name.get(), value.get(), j.where()));
+        }
     }
 
     private void checkColours(ConfigReader.Result config) {
