@@ -5,6 +5,8 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.graspsim.record.Recorder;
+import org.graspsim.record.StateFile;
+import org.graspsim.record.StateSnapshot;
 import org.graspsim.record.StateReport;
 import org.graspsim.sim.Simulator;
 import org.graspsim.sim.devices.SimulatedWorld;
@@ -45,6 +47,15 @@ final class RunCommand implements Callable<Integer> {
             description = "with --record: record every Nth step (default 1)")
     private int every;
 
+    @Option(names = "--save-state", paramLabel = "FILE",
+            description = "write the complete simulation state at the end of the run (XML)")
+    private Path saveState;
+
+    @Option(names = "--load-state", paramLabel = "FILE",
+            description = "start the run from a state saved with --save-state from this world;"
+                    + " --duration then runs on from the saved time")
+    private Path loadState;
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
@@ -64,6 +75,12 @@ final class RunCommand implements Callable<Integer> {
         }
         SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
         Simulator sim = sw.simulator();
+        if (loadState != null) {
+            for (String inexact : StateFile.read(loadState).restore(sw, loadState)) {
+                spec.commandLine().getErr().println("warning: " + loadState + ": not restored"
+                        + " exactly: " + inexact);
+            }
+        }
         if (timestep != null) {
             sim.setTimestep(timestep);
         }
@@ -100,6 +117,10 @@ final class RunCommand implements Callable<Integer> {
         if (report != null) {
             StateReport.write(sw, world.toString(), report);
             out.println("report written to " + report);
+        }
+        if (saveState != null) {
+            StateFile.write(StateSnapshot.capture(sw, world.toString()), saveState);
+            out.println("state written to " + saveState);
         }
         return Main.OK;
     }

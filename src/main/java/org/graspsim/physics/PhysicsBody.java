@@ -21,6 +21,8 @@ public final class PhysicsBody {
     private final java.util.List<MeshInfo> meshes;
     private final Transform scratch = new Transform();
     private final Vector3f scratchVector = new Vector3f();
+    /** torques applied since the last step, as given to JBullet (for state snapshots) */
+    private final java.util.List<float[]> pendingTorques = new java.util.ArrayList<>();
 
     PhysicsBody(BodyPlan plan, RigidBody rigidBody, MassProperties mass, Pose bodyFrameInPrototype,
             boolean kinematic, java.util.List<MeshInfo> meshes) {
@@ -163,7 +165,29 @@ public final class PhysicsBody {
      */
     void applyTorque(Vec3 torque) {
         if (!plan.isStatic() && !kinematic) {
-            rigidBody.applyTorque(Converter.toBullet(torque));
+            Vector3f t = Converter.toBullet(torque);
+            rigidBody.applyTorque(t);
+            pendingTorques.add(new float[] {t.x, t.y, t.z});
+        }
+    }
+
+    /** JBullet cleared its forces at the end of a step. */
+    void forcesCleared() {
+        pendingTorques.clear();
+    }
+
+    /** The torques applied for the next step, in order (copies). */
+    java.util.List<float[]> pendingTorques() {
+        return pendingTorques.stream().map(float[]::clone).toList();
+    }
+
+    /** Replaces the torques for the next step (state restore). */
+    void restorePendingTorques(java.util.List<float[]> torques) {
+        rigidBody.clearForces();
+        pendingTorques.clear();
+        for (float[] t : torques) {
+            rigidBody.applyTorque(new Vector3f(t[0], t[1], t[2]));
+            pendingTorques.add(t.clone());
         }
     }
 

@@ -30,6 +30,10 @@ public final class PhysicsJoint {
     /** limits as given to JBullet: rad, or NaN when the joint has none */
     private double lowerLimit = Double.NaN;
     private double upperLimit = Double.NaN;
+    /** the hinge motor as last commanded (for state snapshots) */
+    private boolean motorOn;
+    private double motorVelocity;
+    private double motorImpulse;
 
     PhysicsJoint(JointPlan plan, PhysicsBody parent, PhysicsBody child, Pose frameInParent,
             Pose frameInChild, TypedConstraint constraint, boolean kinematic) {
@@ -104,6 +108,9 @@ public final class PhysicsJoint {
     public void driveVelocity(double targetVelocity, double maxImpulsePerIteration) {
         if (constraint instanceof HingeConstraint h) {
             h.enableAngularMotor(true, (float) targetVelocity, (float) maxImpulsePerIteration);
+            motorOn = true;
+            motorVelocity = targetVelocity;
+            motorImpulse = maxImpulsePerIteration;
             child.rigidBody().activate();
         } else {
             throw new IllegalStateException("joint '" + name() + "' is a " + type().xmlName()
@@ -127,7 +134,33 @@ public final class PhysicsJoint {
     public void releaseMotor() {
         if (constraint instanceof HingeConstraint h) {
             h.enableAngularMotor(false, 0f, 0f);
+            motorOn = false;
+            motorVelocity = 0;
+            motorImpulse = 0;
         }
+    }
+
+    /** The joint's state outside its bodies (state snapshots). */
+    PhysicsState.Joint state() {
+        return new PhysicsState.Joint(name(), value, lowerLimit, upperLimit, motorOn,
+                motorVelocity, motorImpulse, kinematicPosition);
+    }
+
+    /** Restores {@link #state()}: limits and motor as they were given to JBullet. */
+    void restore(PhysicsState.Joint s) {
+        value = s.value();
+        kinematicPosition = s.kinematicPosition();
+        if (constraint instanceof HingeConstraint h) {
+            if (!Double.isNaN(s.lowerLimit()) && !Double.isNaN(s.upperLimit())
+                    && (Double.compare(s.lowerLimit(), lowerLimit) != 0
+                            || Double.compare(s.upperLimit(), upperLimit) != 0)) {
+                setLimits(s.lowerLimit(), s.upperLimit());
+            }
+            h.enableAngularMotor(s.motorOn(), (float) s.motorVelocity(), (float) s.motorImpulse());
+        }
+        motorOn = s.motorOn();
+        motorVelocity = s.motorVelocity();
+        motorImpulse = s.motorImpulse();
     }
 
     /**

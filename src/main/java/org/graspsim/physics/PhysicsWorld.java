@@ -58,7 +58,7 @@ public final class PhysicsWorld {
     static DiscreteDynamicsWorld newDynamicsWorld(Vec3 gravity, CollisionDispatcher[] dispatcherOut) {
         DefaultCollisionConfiguration config = new DefaultCollisionConfiguration();
         CollisionDispatcher dispatcher = new CollisionDispatcher(config);
-        DiscreteDynamicsWorld w = new DiscreteDynamicsWorld(dispatcher, new DbvtBroadphase(),
+        DiscreteDynamicsWorld w = new CanonicalDynamicsWorld(dispatcher, new DbvtBroadphase(),
                 new SequentialImpulseConstraintSolver(), config);
         w.setGravity(Converter.toBullet(gravity));
         dispatcherOut[0] = dispatcher;
@@ -79,9 +79,39 @@ public final class PhysicsWorld {
         long t0 = System.nanoTime();
         dynamics.stepSimulation((float) dt, 0);
         bulletNanos += System.nanoTime() - t0;
+        for (PhysicsBody b : bodies.values()) {
+            b.forcesCleared();
+        }
         for (PhysicsJoint j : joints.values()) {
             j.update();
         }
+    }
+
+    /**
+     * Captures the complete state between two steps: bodies, joints and the contact cache
+     * (thesis 4.1.7). Call it on the thread that owns the world.
+     *
+     * @return the state, exact (JBullet's floats as they are)
+     */
+    public PhysicsState captureState() {
+        checkThread();
+        return PhysicsStates.capture(this);
+    }
+
+    /**
+     * Sets the complete state directly, without simulating towards it: bodies, joints, and the
+     * contact cache. To rebuild the cache, one collision detection pass runs at the restored
+     * poses (creating the broadphase pairs, collision algorithms and manifolds a world with
+     * this history would have), then every manifold's points are replaced by the saved ones.
+     *
+     * @param state a state captured from a world built from the same description
+     * @return what could not be restored exactly (saved manifolds with points that have no
+     *     counterpart here), empty when everything was
+     * @throws IllegalArgumentException if the state's bodies or joints are not this world's
+     */
+    public List<String> restoreState(PhysicsState state) {
+        checkThread();
+        return PhysicsStates.restore(this, state);
     }
 
     /** Kinematic joints ordered so that every parent body is placed before its children. */
@@ -316,5 +346,13 @@ public final class PhysicsWorld {
 
     DiscreteDynamicsWorld dynamics() {
         return dynamics;
+    }
+
+    CanonicalDynamicsWorld canonical() {
+        return (CanonicalDynamicsWorld) dynamics;
+    }
+
+    PhysicsBody ownerOf(Object collisionObject) {
+        return owner(collisionObject);
     }
 }

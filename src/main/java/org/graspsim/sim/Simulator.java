@@ -161,6 +161,42 @@ public final class Simulator {
     }
 
     /**
+     * The simulator's clock, exactly (for state snapshots).
+     *
+     * @param timestep the internal timestep, s
+     * @param baseTime the time when the timestep last changed, s
+     * @param baseSteps the step count then
+     * @param steps internal steps taken
+     * @param pending simulated time asked for but not yet run (less than one step), s
+     */
+    public record Clock(double timestep, double baseTime, long baseSteps, long steps,
+            double pending) {}
+
+    /**
+     * The clock as it is.
+     *
+     * @return the clock
+     */
+    public Clock clock() {
+        return new Clock(timestep, baseTime, baseSteps, steps, pending);
+    }
+
+    /**
+     * Sets the clock directly (state loading); the time becomes
+     * {@code baseTime + (steps - baseSteps) * timestep}.
+     *
+     * @param c a clock from {@link #clock()}
+     */
+    public void restoreClock(Clock c) {
+        Checks.positive(c.timestep(), "timestep");
+        timestep = c.timestep();
+        baseTime = c.baseTime();
+        baseSteps = c.baseSteps();
+        steps = c.steps();
+        pending = c.pending();
+    }
+
+    /**
      * The internal timestep.
      *
      * @return s

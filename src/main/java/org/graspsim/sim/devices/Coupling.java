@@ -15,4 +15,20 @@ public interface Coupling {
      * @param dt the length of the next step, s (the joints' motion is predicted over it)
      */
     void step(double dt);
+
+    /**
+     * The coupling's own state (for snapshots).
+     *
+     * @return a fresh array, empty if it has none
+     */
+    default double[] state() {
+        return new double[0];
+    }
+
+    /**
+     * Restores {@link #state()} without acting on anything else.
+     *
+     * @param state as returned by {@link #state()}
+     */
+    default void restore(double[] state) {}
 }

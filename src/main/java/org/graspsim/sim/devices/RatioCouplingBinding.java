@@ -55,6 +55,15 @@ public final class RatioCouplingBinding implements Coupling, LiveSensor {
         slave.setLimits(lo, hi);
     }
 
+    /** None: the band follows the master's angle every step. */
+    @Override
+    public double[] state() {
+        return new double[0];
+    }
+
+    @Override
+    public void restore(double[] state) {}
+
     @Override
     public void update(StepFrame frame) {}
 

@@ -77,6 +77,18 @@ public final class SumCoupling implements Coupling, LiveSensor {
         return target;
     }
 
+    /** The target of the sum, degrees. */
+    @Override
+    public double[] state() {
+        return new double[] {target};
+    }
+
+    /** Sets the target of the sum; the controllers' set points are restored on their own. */
+    @Override
+    public void restore(double[] state) {
+        target = state[0];
+    }
+
     @Override
     public void step(double dt) {
         // where the second joint will be after the step, so that the bound does not lag

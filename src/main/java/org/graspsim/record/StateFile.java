@@ -1,0 +1,392 @@
+package org.graspsim.record;
+
+import java.io.BufferedInputStream;
+import java.io.BufferedOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import javax.xml.stream.XMLInputFactory;
+import javax.xml.stream.XMLOutputFactory;
+import javax.xml.stream.XMLStreamConstants;
+import javax.xml.stream.XMLStreamException;
+import javax.xml.stream.XMLStreamReader;
+import javax.xml.stream.XMLStreamWriter;
+import org.graspsim.core.InputFileException;
+import org.graspsim.core.SourceLocation;
+import org.graspsim.physics.PhysicsState;
+import org.graspsim.sim.Simulator;
+
+/**
+ * State snapshots as XML. Every number is written in Java's shortest round-trip form for its
+ * type (floats as floats, doubles as doubles), so reading a file gives back exactly the values
+ * saved.
+ *
+ * <pre>{@code
+ * <state version="1" world="worlds/default.xml">
+ *   <simulator timestep="0.002" basetime="0.0" basesteps="0" steps="500" pending="0.0"
+ *       iterations="80"/>
+ *   <body name="cube" t="12 floats" it="12 floats" v="6 floats" iv="6 floats"
+ *       activation="1" deactivation="0.0"><torque v="3 floats"/></body>
+ *   <joint name="arm/J1" value="0.1" lower="NaN" upper="NaN" motor="true" mv="0.0"
+ *       mi="4.0E-4" kinematic="0.0"/>
+ *   <device kind="sensor" name="arm/J1angle" state="..."/>
+ *   <manifold a="cube" b="floor" ordinal="0"><point f="27 floats" i="6 ints"/></manifold>
+ * </state>
+ * }</pre>
+ *
+ * Transforms: the basis row by row, then the origin (cm); velocities linear (cm/s) then angular
+ * (rad/s); the point layout is {@link PhysicsState.Point}'s.
+ */
+public final class StateFile {
+    /** The snapshot format version. */
+    public static final int VERSION = 1;
+
+    private StateFile() {}
+
+    /**
+     * Writes a snapshot.
+     *
+     * @param s the snapshot
+     * @param file the file (replaced)
+     * @throws UncheckedIOException if it cannot be written
+     */
+    public static void write(StateSnapshot s, Path file) {
+        try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file))) {
+            XMLStreamWriter x = XMLOutputFactory.newFactory().createXMLStreamWriter(out, "UTF-8");
+            new Writer(x).write(s);
+            x.close();
+        } catch (IOException | XMLStreamException e) {
+            throw new UncheckedIOException(new IOException("cannot write the state file " + file
+                    + ": " + e.getMessage(), e));
+        }
+    }
+
+    /**
+     * Reads a snapshot.
+     *
+     * @param file the file
+     * @return the snapshot
+     * @throws InputFileException if the file is missing, not a state file or malformed (with
+     *     the line)
+     */
+    public static StateSnapshot read(Path file) {
+        if (!Files.isRegularFile(file)) {
+            throw new InputFileException(SourceLocation.of(file), "no such state file");
+        }
+        try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
+            XMLInputFactory f = XMLInputFactory.newFactory();
+            f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
+            f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
+            return new Reader(file, f.createXMLStreamReader(in)).read();
+        } catch (IOException e) {
+            throw new InputFileException(SourceLocation.of(file), "cannot read the state file: "
+                    + e.getMessage());
+        } catch (XMLStreamException e) {
+            var l = e.getLocation();
+            throw new InputFileException(l == null ? SourceLocation.of(file)
+                    : new SourceLocation(file, Math.max(0, l.getLineNumber()),
+                            Math.max(0, l.getColumnNumber())),
+                    "not a readable state file: " + e.getMessage());
+        }
+    }
+
+    private record Writer(XMLStreamWriter x) {
+        void write(StateSnapshot s) throws XMLStreamException {
+            x.writeStartDocument("UTF-8", "1.0");
+            x.writeCharacters("\n");
+            x.writeStartElement("state");
+            x.writeAttribute("version", Integer.toString(VERSION));
+            x.writeAttribute("world", s.world());
+            Simulator.Clock c = s.clock();
+            line();
+            x.writeEmptyElement("simulator");
+            x.writeAttribute("timestep", Double.toString(c.timestep()));
+            x.writeAttribute("basetime", Double.toString(c.baseTime()));
+            x.writeAttribute("basesteps", Long.toString(c.baseSteps()));
+            x.writeAttribute("steps", Long.toString(c.steps()));
+            x.writeAttribute("pending", Double.toString(c.pending()));
+            x.writeAttribute("iterations", Integer.toString(s.iterations()));
+            for (PhysicsState.Body b : s.physics().bodies()) {
+                line();
+                x.writeStartElement("body");
+                x.writeAttribute("name", b.name());
+                x.writeAttribute("t", floats(b.transform()));
+                x.writeAttribute("it", floats(b.interpolationTransform()));
+                x.writeAttribute("v", floats(b.velocity()));
+                x.writeAttribute("iv", floats(b.interpolationVelocity()));
+                x.writeAttribute("activation", Integer.toString(b.activation()));
+                x.writeAttribute("deactivation", Float.toString(b.deactivationTime()));
+                for (float[] t : b.pendingTorques()) {
+                    x.writeEmptyElement("torque");
+                    x.writeAttribute("v", floats(t));
+                }
+                x.writeEndElement();
+            }
+            for (PhysicsState.Joint j : s.physics().joints()) {
+                line();
+                x.writeEmptyElement("joint");
+                x.writeAttribute("name", j.name());
+                x.writeAttribute("value", Double.toString(j.value()));
+                x.writeAttribute("lower", Double.toString(j.lowerLimit()));
+                x.writeAttribute("upper", Double.toString(j.upperLimit()));
+                x.writeAttribute("motor", Boolean.toString(j.motorOn()));
+                x.writeAttribute("mv", Double.toString(j.motorVelocity()));
+                x.writeAttribute("mi", Double.toString(j.motorImpulse()));
+                x.writeAttribute("kinematic", Double.toString(j.kinematicPosition()));
+            }
+            devices("sensor", s.sensors());
+            devices("actuator", s.actuators());
+            devices("coupling", s.couplings());
+            for (PhysicsState.Manifold m : s.physics().manifolds()) {
+                line();
+                x.writeStartElement("manifold");
+                x.writeAttribute("a", m.bodyA());
+                x.writeAttribute("b", m.bodyB());
+                x.writeAttribute("ordinal", Integer.toString(m.ordinal()));
+                for (PhysicsState.Point p : m.points()) {
+                    x.writeCharacters("\n    ");
+                    x.writeEmptyElement("point");
+                    x.writeAttribute("f", floats(p.floats()));
+                    StringBuilder b = new StringBuilder();
+                    for (int i : p.ints()) {
+                        b.append(b.length() == 0 ? "" : " ").append(i);
+                    }
+                    x.writeAttribute("i", b.toString());
+                }
+                x.writeCharacters("\n  ");
+                x.writeEndElement();
+            }
+            x.writeCharacters("\n");
+            x.writeEndElement();
+            x.writeCharacters("\n");
+            x.writeEndDocument();
+        }
+
+        private void devices(String kind, Map<String, double[]> states)
+                throws XMLStreamException {
+            for (Map.Entry<String, double[]> e : states.entrySet()) {
+                line();
+                x.writeEmptyElement("device");
+                x.writeAttribute("kind", kind);
+                x.writeAttribute("name", e.getKey());
+                StringBuilder b = new StringBuilder();
+                for (double d : e.getValue()) {
+                    b.append(b.length() == 0 ? "" : " ").append(d);
+                }
+                x.writeAttribute("state", b.toString());
+            }
+        }
+
+        private void line() throws XMLStreamException {
+            x.writeCharacters("\n  ");
+        }
+
+        private static String floats(float[] f) {
+            StringBuilder b = new StringBuilder();
+            for (int i = 0; i < f.length; i++) {
+                b.append(i == 0 ? "" : " ").append(f[i]);
+            }
+            return b.toString();
+        }
+    }
+
+    private static final class Reader {
+        private final Path file;
+        private final XMLStreamReader x;
+        private String world;
+        private Simulator.Clock clock;
+        private int iterations;
+        private final List<PhysicsState.Body> bodies = new ArrayList<>();
+        private final List<PhysicsState.Joint> joints = new ArrayList<>();
+        private final List<PhysicsState.Manifold> manifolds = new ArrayList<>();
+        private final Map<String, Map<String, double[]>> devices = new LinkedHashMap<>();
+
+        Reader(Path file, XMLStreamReader x) {
+            this.file = file;
+            this.x = x;
+            for (String k : List.of("sensor", "actuator", "coupling")) {
+                devices.put(k, new LinkedHashMap<>());
+            }
+        }
+
+        StateSnapshot read() throws XMLStreamException {
+            next();
+            if (!x.getLocalName().equals("state")) {
+                throw error("the root element is <" + x.getLocalName() + ">, not <state>: this"
+                        + " is not a graspsim state snapshot");
+            }
+            if (!attr("version").equals(Integer.toString(VERSION))) {
+                throw error("state file version " + attr("version") + "; this graspsim reads"
+                        + " version " + VERSION);
+            }
+            world = attr("world");
+            while (next()) {
+                switch (x.getLocalName()) {
+                    case "simulator" -> {
+                        clock = new Simulator.Clock(dbl("timestep"), dbl("basetime"),
+                                lng("basesteps"), lng("steps"), dbl("pending"));
+                        iterations = (int) lng("iterations");
+                    }
+                    case "body" -> body();
+                    case "joint" -> joints.add(new PhysicsState.Joint(attr("name"), dbl("value"),
+                            dbl("lower"), dbl("upper"), Boolean.parseBoolean(attr("motor")),
+                            dbl("mv"), dbl("mi"), dbl("kinematic")));
+                    case "device" -> device();
+                    case "manifold" -> manifold();
+                    default -> throw error("unexpected <" + x.getLocalName() + "> in <state>");
+                }
+            }
+            if (clock == null) {
+                throw error("the state lacks <simulator>");
+            }
+            return new StateSnapshot(world, clock, iterations,
+                    new PhysicsState(bodies, joints, manifolds), devices.get("sensor"),
+                    devices.get("actuator"), devices.get("coupling"));
+        }
+
+        /** Moves to the next start element at any depth; false at the document's end. */
+        private boolean next() throws XMLStreamException {
+            while (x.hasNext()) {
+                if (x.next() == XMLStreamConstants.START_ELEMENT) {
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        private void body() throws XMLStreamException {
+            String name = attr("name");
+            float[] t = floats("t", PhysicsState.TRANSFORM_FLOATS);
+            float[] it = floats("it", PhysicsState.TRANSFORM_FLOATS);
+            float[] v = floats("v", 6);
+            float[] iv = floats("iv", 6);
+            int activation = (int) lng("activation");
+            float deactivation = floats("deactivation", 1)[0];
+            List<float[]> torques = new ArrayList<>();
+            while (x.hasNext()) {
+                int ev = x.next();
+                if (ev == XMLStreamConstants.END_ELEMENT) {
+                    break;
+                }
+                if (ev == XMLStreamConstants.START_ELEMENT) {
+                    if (!x.getLocalName().equals("torque")) {
+                        throw error("unexpected <" + x.getLocalName() + "> in <body>");
+                    }
+                    torques.add(floats("v", 3));
+                    x.next(); // its end
+                }
+            }
+            bodies.add(new PhysicsState.Body(name, t, it, v, iv, torques, activation,
+                    deactivation));
+        }
+
+        private void device() {
+            String kind = attr("kind");
+            Map<String, double[]> m = devices.get(kind);
+            if (m == null) {
+                throw error("device kind '" + kind + "'; valid: sensor, actuator, coupling");
+            }
+            String text = attr("state").trim();
+            String[] parts = text.isEmpty() ? new String[0] : text.split(" ");
+            double[] d = new double[parts.length];
+            for (int i = 0; i < d.length; i++) {
+                d[i] = parseDouble(parts[i]);
+            }
+            if (m.put(attr("name"), d) != null) {
+                throw error(kind + " '" + attr("name") + "' appears twice");
+            }
+        }
+
+        private void manifold() throws XMLStreamException {
+            String a = attr("a");
+            String b = attr("b");
+            int ordinal = (int) lng("ordinal");
+            List<PhysicsState.Point> points = new ArrayList<>();
+            while (x.hasNext()) {
+                int ev = x.next();
+                if (ev == XMLStreamConstants.END_ELEMENT && x.getLocalName().equals("manifold")) {
+                    break;
+                }
+                if (ev == XMLStreamConstants.START_ELEMENT) {
+                    if (!x.getLocalName().equals("point")) {
+                        throw error("unexpected <" + x.getLocalName() + "> in <manifold>");
+                    }
+                    float[] f = floats("f", PhysicsState.POINT_FLOATS);
+                    String[] parts = attr("i").trim().split(" ");
+                    if (parts.length != PhysicsState.POINT_INTS) {
+                        throw error("a <point> has " + PhysicsState.POINT_INTS + " ints, found '"
+                                + attr("i") + "'");
+                    }
+                    int[] ints = new int[parts.length];
+                    for (int i = 0; i < ints.length; i++) {
+                        ints[i] = (int) parseLong(parts[i]);
+                    }
+                    points.add(new PhysicsState.Point(f, ints));
+                }
+            }
+            manifolds.add(new PhysicsState.Manifold(a, b, ordinal, points));
+        }
+
+        private String attr(String name) {
+            String v = x.getAttributeValue(null, name);
+            if (v == null) {
+                throw error("<" + x.getLocalName() + "> lacks the attribute " + name);
+            }
+            return v;
+        }
+
+        private double dbl(String name) {
+            return parseDouble(attr(name));
+        }
+
+        private long lng(String name) {
+            return parseLong(attr(name));
+        }
+
+        private float[] floats(String name, int count) {
+            String[] parts = attr(name).trim().split(" ");
+            if (parts.length != count) {
+                throw error(name + "=\"" + attr(name) + "\" must be " + count + " numbers");
+            }
+            float[] f = new float[count];
+            for (int i = 0; i < count; i++) {
+                try {
+                    f[i] = Float.parseFloat(parts[i]);
+                } catch (NumberFormatException e) {
+                    throw error("'" + parts[i] + "' is not a number");
+                }
+            }
+            return f;
+        }
+
+        private double parseDouble(String s) {
+            try {
+                return Double.parseDouble(s);
+            } catch (NumberFormatException e) {
+                throw error("'" + s + "' is not a number");
+            }
+        }
+
+        private long parseLong(String s) {
+            try {
+                return Long.parseLong(s.trim());
+            } catch (NumberFormatException e) {
+                throw error("'" + s + "' is not an integer");
+            }
+        }
+
+        private InputFileException error(String message) {
+            var l = x.getLocation();
+            return new InputFileException(l == null ? SourceLocation.of(file)
+                    : new SourceLocation(file, Math.max(0, l.getLineNumber()),
+                            Math.max(0, l.getColumnNumber())), message);
+        }
+    }
+}
