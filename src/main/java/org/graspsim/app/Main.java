@@ -13,7 +13,7 @@ import picocli.CommandLine.Command;
         versionProvider = Main.Version.class,
         description = "Physics-based simulator for grasping with multi-finger robot hands.",
         subcommands = {CheckCommand.class, RunCommand.class, GuiCommand.class,
-            ScreenshotCommand.class, LogCommand.class, ImportMeshCommand.class,
+            ScreenshotCommand.class, ReplayCommand.class, LogCommand.class, ImportMeshCommand.class,
             TeleopCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
     /** Exit code for success. */
