@@ -15,9 +15,15 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
-/** {@code graspsim gui WORLD.xml}: the 3D viewer on a world running in real time. */
+/**
+ * {@code graspsim gui WORLD.xml}: the 3D viewer on a world running in real time, and next to it
+ * the control panel (thesis 6.7). Closing either window, or Ctrl-C, ends both: an open recording
+ * is finished, the panel disposed, GLFW terminated and the runner closed.
+ */
 @Command(name = "gui", mixinStandardHelpOptions = true,
-        description = {"Opens the 3D viewer on a world and runs it in real time.",
+        description = {"Opens the 3D viewer and the control panel on a world and runs it in"
+                + " real time. Closing either window (or Ctrl-C) ends both and finishes an open"
+                + " recording.",
             "Mouse: left on an object drags it in the image plane, elsewhere orbits; right or"
                 + " middle pans; wheel zooms. Keys: W A S D Q E fly, arrows orbit, + - zoom,"
                 + " R reset view, TAB switch view, V split screen, F wireframe, C contacts,"
@@ -37,31 +43,52 @@ final class GuiCommand implements Callable<Integer> {
     @Option(names = "--paused", description = "start paused (SPACE runs)")
     private boolean paused;
 
+    @Option(names = "--no-panel", description = "open the 3D viewer only, without the control"
+            + " panel")
+    private boolean noPanel;
+
+    @Option(names = "--robot-root", paramLabel = "PATH", defaultValue = "hand",
+            description = "the robot's root instance, whose joints the panel shows; default"
+                    + " ${DEFAULT-VALUE}")
+    private String root;
+
+    @Option(names = "--record", paramLabel = "LOG.xml",
+            description = "record into a log from the start (the panel's Stop recording or"
+                    + " closing ends it)")
+    private Path record;
+
+    @Option(names = "--every", paramLabel = "N", defaultValue = "1",
+            description = "with --record: record every Nth step; default ${DEFAULT-VALUE}")
+    private int every;
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
     @Override
     public Integer call() throws Exception {
         int[] wh = WindowSize.parse(size, spec.commandLine(), "--size");
+        List<GuiCompanion> companions = companions();
         AssembledWorld w = WorldArgument.load(world);
         SimulatedWorld sw = SimulatedWorld.of(w);
         RunnerSettings settings = RunnerSettings.realTimeRunning();
         String name = world.getFileName() == null ? world.toString()
                 : world.getFileName().toString();
-        try (SimulationRunner runner = SimulationRunner.start(sw.simulator(),
-                paused ? settings.paused() : settings);
+        try (ShutdownGuard guard = ShutdownGuard.install(() -> { });
+                SimulationRunner runner = SimulationRunner.start(sw.simulator(),
+                        paused ? settings.paused() : settings);
                 Viewer viewer = Viewer.open(w, runner, ViewOptions.DEFAULT, name, wh[0], wh[1],
                         true)) {
-            List<AutoCloseable> opened = new ArrayList<>();
+            List<GuiCompanion.Handle> opened = new ArrayList<>();
             try {
-                for (GuiCompanion c : companions()) {
-                    opened.add(c.open(runner, name));
+                for (GuiCompanion c : companions) {
+                    opened.add(c.open(runner, sw, name));
                 }
-                viewer.run();
+                while (!guard.requested() && viewer.frame() && opened.stream().noneMatch(
+                        GuiCompanion.Handle::closeRequested)) {
+                    // each frame waits for its turn
+                }
             } finally {
-                for (AutoCloseable c : opened) {
-                    c.close();
-                }
+                closeAll(opened);
             }
             if (runner.failure().isPresent()) {
                 Throwable f = runner.failure().get();
@@ -74,13 +101,39 @@ final class GuiCommand implements Callable<Integer> {
         return Main.OK;
     }
 
+    private static void closeAll(List<GuiCompanion.Handle> opened) {
+        RuntimeException first = null;
+        for (int i = opened.size() - 1; i >= 0; i--) {
+            try {
+                opened.get(i).close();
+            } catch (RuntimeException e) {
+                if (first == null) {
+                    first = e;
+                }
+            }
+        }
+        if (first != null) {
+            throw first;
+        }
+    }
+
     /**
-     * What opens next to the viewer. The hook for the Swing control panel (org.graspsim.ui),
-     * which is not written yet: none so far.
+     * What opens next to the viewer: the control panel (org.graspsim.ui), unless --no-panel.
      *
      * @return the companions, in opening order
      */
-    static List<GuiCompanion> companions() {
-        return List.of();
+    List<GuiCompanion> companions() {
+        if (every < 1) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
+                    "--every must be a whole number of steps >= 1, was " + every);
+        }
+        if (noPanel) {
+            if (record != null) {
+                throw new picocli.CommandLine.ParameterException(spec.commandLine(),
+                        "--record needs the control panel; leave out --no-panel");
+            }
+            return List.of();
+        }
+        return List.of(new PanelCompanion(root, java.util.Optional.ofNullable(record), every));
     }
 }

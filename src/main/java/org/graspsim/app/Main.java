@@ -14,7 +14,7 @@ import picocli.CommandLine.Command;
         description = "Physics-based simulator for grasping with multi-finger robot hands.",
         subcommands = {CheckCommand.class, RunCommand.class, GuiCommand.class,
             ScreenshotCommand.class, LogCommand.class, ImportMeshCommand.class,
-            TeleopCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
+            TeleopCommand.class, BenchCommand.class, PanelCommand.class, CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
     /** Exit code for success. */
     public static final int OK = 0;

@@ -1,0 +1,22 @@
+package org.graspsim.ui;
+
+import java.util.Objects;
+import org.graspsim.sim.SimulationRunner;
+import org.graspsim.sim.devices.SimulatedWorld;
+
+/**
+ * The simulation a panel is attached to: the runner it sends commands to and reads snapshots
+ * from, and the world the runner simulates (for starting a recorder on the simulation thread).
+ *
+ * @param runner the running simulation
+ * @param world the world it simulates; touched only in commands run by the runner
+ * @param worldName the world file as the user named it, for titles and logs
+ */
+public record SimulationSession(SimulationRunner runner, SimulatedWorld world, String worldName) {
+    /** Validates. */
+    public SimulationSession {
+        Objects.requireNonNull(runner, "runner");
+        Objects.requireNonNull(world, "world");
+        Objects.requireNonNull(worldName, "worldName");
+    }
+}
