@@ -192,10 +192,6 @@ class ControlPanelTest {
     void recordingFromThePanelWritesACompleteLog(@TempDir Path dir) {
         simulated(dir);
         SimulationControls sim = panel().simulation().orElseThrow();
-        assertFalse(edt(() -> sim.loadStateButton().isEnabled() || sim.saveStateButton()
-                .isEnabled()), "state snapshots do not exist yet");
-        assertEquals(SimulationControls.NOT_AVAILABLE, edt(() -> sim.saveStateButton()
-                .getToolTipText()));
         Path log = dir.resolve("panel-log.xml");
         run(() -> sim.logField().setText(log.toString()));
         run(() -> sim.recordButton().doClick());
@@ -217,6 +213,26 @@ class ControlPanelTest {
         LogReader.Summary c = LogReader.read(second, step -> { });
         assertTrue(c.complete(), "closing the panel finished the log: " + c.end());
         assertEquals(5, c.every());
+        assertTrue(errors.seen.isEmpty(), errors.seen.toString());
+    }
+
+    @Test
+    void savedStateLoadsBackAndSetsTheSimulation(@TempDir Path dir) {
+        simulated(dir);
+        SimulationControls sim = panel().simulation().orElseThrow();
+        Path state = dir.resolve("panel-state.xml");
+        run(() -> sim.stateField().setText(state.toString()));
+        eventually(5, () -> runner.snapshot().time() > 0.1, () -> "running");
+        runner.setRunning(false).join();
+        double saved = runner.snapshot().time();
+        run(() -> sim.saveStateButton().doClick());
+        eventually(5, () -> java.nio.file.Files.exists(state), () -> "state written");
+        runner.setRunning(true).join();
+        eventually(5, () -> runner.snapshot().time() > saved + 0.2, () -> "ran on");
+        runner.setRunning(false).join();
+        run(() -> sim.loadStateButton().doClick());
+        eventually(5, () -> runner.call(s -> s.time()).join() == saved,
+                () -> "the clock is back at " + saved);
         assertTrue(errors.seen.isEmpty(), errors.seen.toString());
     }
 

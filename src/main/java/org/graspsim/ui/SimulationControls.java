@@ -8,6 +8,8 @@ import java.util.concurrent.CompletionException;
 import javax.swing.BorderFactory;
 import javax.swing.BoxLayout;
 import javax.swing.JButton;
+import org.graspsim.record.StateFile;
+import org.graspsim.record.StateSnapshot;
 import javax.swing.JCheckBox;
 import javax.swing.JComponent;
 import javax.swing.JFileChooser;
@@ -23,12 +25,11 @@ import org.graspsim.sim.SimulationRunner;
 /**
  * The simulation's controls (thesis 4.2, 6.7): run/pause, single step, real time on/off, the
  * internal timestep and the solver's iterations, recording to a log, and the state snapshot
- * buttons (not available yet). Everything goes through the {@link SimulationRunner}; the status
+ * buttons. Everything goes through the {@link SimulationRunner}; the status
  * line shows its latest snapshot. Used on the event dispatch thread only.
  */
 final class SimulationControls {
     /** The tooltip of the load/save state buttons until state snapshots exist. */
-    static final String NOT_AVAILABLE = "not available yet";
 
     private final SimulationSession session;
     private final SimulationRunner runner;
@@ -46,6 +47,7 @@ final class SimulationControls {
     private final JButton browse = new JButton("…");
     private final JButton record = new JButton("Start recording");
     private final JLabel recordStatus = new JLabel(" ");
+    private final JTextField stateFile = new JTextField("state.xml", 14);
     private final JButton loadState = new JButton("Load state");
     private final JButton saveState = new JButton("Save state");
     private boolean busy;
@@ -61,7 +63,7 @@ final class SimulationControls {
         component.add(row(run, step, realTime, new JLabel("timestep (s)"), timestep,
                 new JLabel("iterations"), iterations, status));
         component.add(row(new JLabel("log"), logFile, browse, new JLabel("every"), every,
-                new JLabel("steps"), record, recordStatus, loadState, saveState));
+                new JLabel("steps"), record, recordStatus, stateFile, loadState, saveState));
         ((JSpinner.DefaultEditor) every.getEditor()).getTextField().setColumns(3);
         every.setToolTipText("record every Nth internal step");
         wire();
@@ -109,10 +111,43 @@ final class SimulationControls {
         browse.setToolTipText("choose the log file");
         browse.addActionListener(e -> chooseLog());
         record.addActionListener(e -> toggleRecording());
-        for (JButton b : new JButton[] {loadState, saveState}) {
-            b.setEnabled(false);
-            b.setToolTipText(NOT_AVAILABLE);
-        }
+        stateFile.setToolTipText("the state file (thesis 4.1.7: a saved state is set directly,"
+                + " not simulated towards)");
+        saveState.setToolTipText("save the complete simulation state to the state file");
+        loadState.setToolTipText("set the simulation to the state in the state file");
+        saveState.addActionListener(e -> saveState());
+        loadState.addActionListener(e -> loadState());
+    }
+
+    /** Writes the complete state on the simulation thread (between steps). */
+    void saveState() {
+        Path file = Path.of(stateFile.getText().trim());
+        runner.call(s -> {
+            StateFile.write(StateSnapshot.capture(session.world(), session.worldName()), file);
+            return file;
+        }).whenComplete((f, ex) -> onEdt(() -> {
+            if (ex != null) {
+                errors.report("Save state", message(ex));
+            } else {
+                recordStatus.setText("state saved to " + f.getFileName());
+            }
+        }));
+    }
+
+    /** Sets the simulation to a saved state on the simulation thread. */
+    void loadState() {
+        Path file = Path.of(stateFile.getText().trim());
+        runner.call(s -> StateFile.read(file).restore(session.world(), file))
+                .whenComplete((warnings, ex) -> onEdt(() -> {
+                    if (ex != null) {
+                        errors.report("Load state", message(ex));
+                    } else {
+                        recordStatus.setText("state loaded from " + file.getFileName()
+                                + (warnings.isEmpty() ? "" : " (" + warnings.size()
+                                        + " contact caches not restored exactly)"));
+                    }
+                    refresh();
+                }));
     }
 
     private void chooseLog() {
@@ -246,6 +281,10 @@ final class SimulationControls {
 
     JTextField logField() {
         return logFile;
+    }
+
+    JTextField stateField() {
+        return stateFile;
     }
 
     JButton loadStateButton() {
