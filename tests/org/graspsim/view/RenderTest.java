@@ -64,6 +64,37 @@ class RenderTest {
     }
 
     @Test
+    void theDefaultWorldShowsTheHandTheArmTheTableAndTheObjects() {
+        AssembledWorld w = org.graspsim.world.WorldLoader.load(Path.of(
+                System.getProperty("graspsim.root", "."), "worlds/default.xml"));
+        SceneSnapshot s = Scenes.after(w, 0.1);
+        // a camera that sees the whole rig: the hand on the arm, the table with the objects
+        Camera camera = Camera.of(new org.graspsim.world.SimulationConfig.Camera(
+                new Vec3(110, 170, 190), new Vec3(0, 105, 40)));
+        BufferedImage image;
+        try (OffscreenRenderer r = OffscreenRenderer.open(w, W, H)) {
+            image = r.render(s, List.of(camera), SOLID);
+        }
+        save(image, "default-world-rig");
+        Palette palette = new Palette(w.config());
+        for (String name : List.of("hand/palm", "hand/mf/proximal", "arm/link2", "table/foam",
+                "plate", "block-large")) {
+            BodySnapshot b = s.body(name).orElseThrow();
+            BodyPlan plan = w.body(name).orElseThrow();
+            Pose block = b.prototypePose().times(plan.prototype().geometries().get(0).pose());
+            Vec3 p = name.equals("table/foam") ? block.position().plus(new Vec3(-15, 2, 10))
+                    : block.position();
+            Vec3 px = camera.project(p, W, H).orElseThrow();
+            int[] rgb = Pixels.rgb(image, (int) px.x(), (int) px.y());
+            Colour expected = palette.of(b.prototype());
+            double err = Pixels.shadeError(rgb, expected);
+            assertTrue(err <= SHADE_TOLERANCE, name + " at pixel (" + (int) px.x() + ", "
+                    + (int) px.y() + ") should be a shade of " + expected + ", is "
+                    + Pixels.describe(rgb) + " (error " + err + ")");
+        }
+    }
+
+    @Test
     void contactSpheresAppearWhereContactsAreAndNowhereElse() {
         AssembledWorld w = Scenes.floorBallCube(0, 2);
         SceneSnapshot resting = Scenes.after(w, 0.2);
