@@ -155,6 +155,40 @@ class ControlPanelTest {
     }
 
     @Test
+    void viewSwitchesInThePanelReachTheViewer() {
+        MockRobot m = MockRobot.shadowHand();
+        robot = m;
+        java.util.EnumSet<ViewSwitches.Switch> on = java.util.EnumSet.of(
+                ViewSwitches.Switch.RENDERING);
+        ViewSwitches viewer = new ViewSwitches() {
+            @Override
+            public synchronized boolean isOn(Switch s) {
+                return on.contains(s);
+            }
+
+            @Override
+            public synchronized void set(Switch s, boolean value) {
+                if (value) {
+                    on.add(s);
+                } else {
+                    on.remove(s);
+                }
+            }
+        };
+        window = PanelWindow.open(PanelSetup.forRobot(m).withView(viewer), "test panel", errors);
+        javax.swing.JCheckBox wire = edt(() -> panel().viewBox(ViewSwitches.Switch.WIREFRAME)
+                .orElseThrow());
+        run(wire::doClick);
+        assertTrue(viewer.isOn(ViewSwitches.Switch.WIREFRAME), "the panel turned wireframe on");
+        javax.swing.JCheckBox contacts = edt(() -> panel().viewBox(ViewSwitches.Switch.CONTACTS)
+                .orElseThrow());
+        viewer.set(ViewSwitches.Switch.CONTACTS, true); // a key in the viewer
+        run(() -> panel().tick());
+        assertTrue(edt(contacts::isSelected), "the panel shows what the viewer shows");
+        assertTrue(errors.seen.isEmpty(), errors.seen.toString());
+    }
+
+    @Test
     void theSamePanelDrivesTheMock() {
         MockRobot m = mock();
         assertEquals(24, edt(() -> panel().rows().size()), "the 24 Shadow joints");

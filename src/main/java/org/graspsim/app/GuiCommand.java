@@ -81,7 +81,7 @@ final class GuiCommand implements Callable<Integer> {
             List<GuiCompanion.Handle> opened = new ArrayList<>();
             try {
                 for (GuiCompanion c : companions) {
-                    opened.add(c.open(runner, sw, name));
+                    opened.add(c.open(runner, sw, name, switches(viewer.input())));
                 }
                 while (!guard.requested() && viewer.frame() && opened.stream().noneMatch(
                         GuiCompanion.Handle::closeRequested)) {
@@ -115,6 +115,37 @@ final class GuiCommand implements Callable<Integer> {
         if (first != null) {
             throw first;
         }
+    }
+
+    private static boolean on(ViewOptions o, org.graspsim.ui.ViewSwitches.Switch s) {
+        return switch (s) {
+            case SPLIT -> o.split();
+            case WIREFRAME -> o.wireframe();
+            case CONTACTS -> o.contacts();
+            case FORCES -> o.forces();
+            case RENDERING -> o.rendering();
+        };
+    }
+
+    /** The viewer's display switches for the panel (thread-safe through ViewerInput). */
+    static org.graspsim.ui.ViewSwitches switches(org.graspsim.view.ViewerInput input) {
+        return new org.graspsim.ui.ViewSwitches() {
+            @Override
+            public boolean isOn(Switch s) {
+                return on(input.options(), s);
+            }
+
+            @Override
+            public void set(Switch s, boolean on) {
+                input.changeOptions(o -> on(o, s) == on ? o : switch (s) {
+                    case SPLIT -> o.toggleSplit();
+                    case WIREFRAME -> o.toggleWireframe();
+                    case CONTACTS -> o.toggleContacts();
+                    case FORCES -> o.toggleForces();
+                    case RENDERING -> o.toggleRendering();
+                });
+            }
+        };
     }
 
     /**

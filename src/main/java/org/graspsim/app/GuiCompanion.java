@@ -33,5 +33,6 @@ interface GuiCompanion {
      * @param worldName the world's name, for titles
      * @return what to close when the viewer closes
      */
-    Handle open(SimulationRunner runner, SimulatedWorld world, String worldName);
+    Handle open(SimulationRunner runner, SimulatedWorld world, String worldName,
+            org.graspsim.ui.ViewSwitches view);
 }

@@ -38,13 +38,15 @@ final class PanelCompanion implements GuiCompanion {
     }
 
     @Override
-    public Handle open(SimulationRunner runner, SimulatedWorld world, String worldName) {
+    public Handle open(SimulationRunner runner, SimulatedWorld world, String worldName,
+            org.graspsim.ui.ViewSwitches view) {
         SimulationSession session = new SimulationSession(runner, world, worldName);
         Optional<SimulatedRobot> robot = attach(runner, world);
         PanelSetup setup = robot.map(r -> PanelSetup.forSimulation(session, r)).orElseGet(() ->
                 PanelSetup.withoutRobot(session, "no robot joints below '" + root + "' in "
                         + worldName + " (a joint is a robot joint when a PID controller or a"
-                        + " kinematic motor acts on it; choose the root with --robot-root)"));
+                        + " kinematic motor acts on it; choose the root with --robot-root)"))
+                .withView(view);
         PanelWindow window;
         try {
             window = PanelWindow.open(setup, "graspsim panel: " + worldName);

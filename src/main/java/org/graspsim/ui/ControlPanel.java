@@ -52,11 +52,15 @@ final class ControlPanel {
     });
     private final Timer timer = new Timer(1000 / REFRESH_HZ, e -> tick());
     private boolean robotFailed;
+    private final Optional<ViewSwitches> view;
+    private final java.util.EnumMap<ViewSwitches.Switch, javax.swing.JCheckBox> viewBoxes =
+            new java.util.EnumMap<>(ViewSwitches.Switch.class);
 
     ControlPanel(PanelSetup setup, ErrorReporter errors) {
         this.robot = setup.robot();
         this.errors = errors;
         this.simulation = setup.simulation().map(s -> new SimulationControls(s, errors));
+        this.view = setup.view();
         this.glove = robot.map(r -> new GloveControls(r, setup.gloves(), errors, worker));
         this.plot = robot.map(r -> new AnglePlot(r.joints().isEmpty() ? "deg"
                 : r.joints().get(0).angle().unit()));
@@ -75,6 +79,7 @@ final class ControlPanel {
         }
         JPanel south = new JPanel();
         south.setLayout(new BoxLayout(south, BoxLayout.Y_AXIS));
+        view.ifPresent(v -> south.add(viewRow(v)));
         glove.ifPresent(g -> south.add(g.component()));
         status.setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
         south.add(status);
@@ -117,7 +122,28 @@ final class ControlPanel {
     }
 
     /** One refresh: runner status, glove, joints and plot. */
+    /** Check boxes for the viewer's switches (thesis 6.7: split screen, wireframe, contacts). */
+    private JComponent viewRow(ViewSwitches v) {
+        JPanel row = new JPanel();
+        row.add(new JLabel("View:"));
+        String[] labels = {"split screen", "wireframe", "contact points", "force arrows",
+            "rendering"};
+        for (ViewSwitches.Switch s : ViewSwitches.Switch.values()) {
+            javax.swing.JCheckBox box = new javax.swing.JCheckBox(labels[s.ordinal()], v.isOn(s));
+            box.addActionListener(e -> v.set(s, box.isSelected()));
+            viewBoxes.put(s, box);
+            row.add(box);
+        }
+        return row;
+    }
+
+    /** The check box of a view switch, for tests. */
+    Optional<javax.swing.JCheckBox> viewBox(ViewSwitches.Switch s) {
+        return Optional.ofNullable(viewBoxes.get(s));
+    }
+
     void tick() {
+        view.ifPresent(v -> viewBoxes.forEach((s, box) -> box.setSelected(v.isOn(s))));
         simulation.ifPresent(SimulationControls::refresh);
         glove.ifPresent(GloveControls::refresh);
         if (robot.isEmpty()) {

@@ -11,9 +11,10 @@ import org.graspsim.robot.Robot;
  * @param simulation the simulation to control; empty for a mock or the real hand
  * @param note a line for the user where the robot is missing, e.g. why no joints are shown
  * @param gloves how the glove controls open a glove (device field → glove)
+ * @param view the 3D viewer's display switches, when a viewer is open beside the panel
  */
 public record PanelSetup(Optional<Robot> robot, Optional<SimulationSession> simulation,
-        Optional<String> note, GloveOpener gloves) {
+        Optional<String> note, GloveOpener gloves, Optional<ViewSwitches> view) {
     /** The serial speed of current CyberGlove boxes. */
     public static final int GLOVE_BAUD = 115200;
 
@@ -23,6 +24,7 @@ public record PanelSetup(Optional<Robot> robot, Optional<SimulationSession> simu
         Objects.requireNonNull(simulation, "simulation");
         Objects.requireNonNull(note, "note");
         Objects.requireNonNull(gloves, "gloves");
+        Objects.requireNonNull(view, "view");
         if (robot.isEmpty() && simulation.isEmpty()) {
             throw new IllegalArgumentException("a panel needs a robot, a simulation or both");
         }
@@ -36,7 +38,7 @@ public record PanelSetup(Optional<Robot> robot, Optional<SimulationSession> simu
      */
     public static PanelSetup forRobot(Robot robot) {
         return new PanelSetup(Optional.of(robot), Optional.empty(), Optional.empty(),
-                GloveOpener.cyberGlove(GLOVE_BAUD));
+                GloveOpener.cyberGlove(GLOVE_BAUD), Optional.empty());
     }
 
     /**
@@ -48,7 +50,7 @@ public record PanelSetup(Optional<Robot> robot, Optional<SimulationSession> simu
      */
     public static PanelSetup forSimulation(SimulationSession session, Robot robot) {
         return new PanelSetup(Optional.of(robot), Optional.of(session), Optional.empty(),
-                GloveOpener.cyberGlove(GLOVE_BAUD));
+                GloveOpener.cyberGlove(GLOVE_BAUD), Optional.empty());
     }
 
     /**
@@ -60,7 +62,7 @@ public record PanelSetup(Optional<Robot> robot, Optional<SimulationSession> simu
      */
     public static PanelSetup withoutRobot(SimulationSession session, String why) {
         return new PanelSetup(Optional.empty(), Optional.of(session), Optional.of(why),
-                GloveOpener.cyberGlove(GLOVE_BAUD));
+                GloveOpener.cyberGlove(GLOVE_BAUD), Optional.empty());
     }
 
     /**
@@ -70,6 +72,16 @@ public record PanelSetup(Optional<Robot> robot, Optional<SimulationSession> simu
      * @return the copy
      */
     public PanelSetup withGloves(GloveOpener opener) {
-        return new PanelSetup(robot, simulation, note, opener);
+        return new PanelSetup(robot, simulation, note, opener, view);
+    }
+
+    /**
+     * The same with the viewer's display switches (split, wireframe, contacts, ...).
+     *
+     * @param switches the viewer's switches
+     * @return the setup
+     */
+    public PanelSetup withView(ViewSwitches switches) {
+        return new PanelSetup(robot, simulation, note, gloves, Optional.of(switches));
     }
 }

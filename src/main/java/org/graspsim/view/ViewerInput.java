@@ -63,7 +63,7 @@ public final class ViewerInput {
 
     private final SimulationRunner runner;
     private final List<Camera> cameras;
-    private ViewOptions options;
+    private volatile ViewOptions options;
     private int keyView;
     private boolean closeRequested;
     private Gesture gesture;
@@ -188,13 +188,13 @@ public final class ViewerInput {
             case GLFW_KEY_R -> c.reset();
             case GLFW_KEY_TAB -> keyView = options.split() ? 1 - keyView : 0;
             case GLFW_KEY_V -> {
-                options = options.toggleSplit();
+                changeOptions(ViewOptions::toggleSplit);
                 keyView = 0;
             }
-            case GLFW_KEY_F -> options = options.toggleWireframe();
-            case GLFW_KEY_C -> options = options.toggleContacts();
-            case GLFW_KEY_X -> options = options.toggleForces();
-            case GLFW_KEY_O -> options = options.toggleRendering();
+            case GLFW_KEY_F -> changeOptions(ViewOptions::toggleWireframe);
+            case GLFW_KEY_C -> changeOptions(ViewOptions::toggleContacts);
+            case GLFW_KEY_X -> changeOptions(ViewOptions::toggleForces);
+            case GLFW_KEY_O -> changeOptions(ViewOptions::toggleRendering);
             case GLFW_KEY_SPACE -> runner.setRunning(!runner.snapshot().status().running());
             case GLFW_KEY_N -> runner.stepOnce();
             case GLFW_KEY_T -> runner.setRealTime(!runner.snapshot().status().realTime());
@@ -211,6 +211,16 @@ public final class ViewerInput {
      */
     public ViewOptions options() {
         return options;
+    }
+
+    /**
+     * Changes the display options from any thread (the control panel); the next frame shows
+     * them.
+     *
+     * @param change what to change
+     */
+    public synchronized void changeOptions(java.util.function.UnaryOperator<ViewOptions> change) {
+        options = change.apply(options);
     }
 
     /**
