@@ -1,32 +1,19 @@
 package org.graspsim.view;
 
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_A;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_C;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_D;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_DOWN;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_E;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_END;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_EQUAL;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_ESCAPE;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_F;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_HOME;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_KP_ADD;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_KP_SUBTRACT;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_LEFT;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_MINUS;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_PAGE_DOWN;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_PAGE_UP;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_Q;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_R;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_RIGHT;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_S;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_SPACE;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_TAB;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_UP;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_V;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_W;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_X;
-import static org.lwjgl.glfw.GLFW.GLFW_MOD_SHIFT;
 import static org.lwjgl.glfw.GLFW.GLFW_MOUSE_BUTTON_LEFT;
 
 import java.util.List;
@@ -42,32 +29,25 @@ import java.util.List;
  * and DOWN twice or half the speed; W A S D Q E fly, + - zoom, R reset the view, TAB the view
  * the keys move; V split screen, F wireframe, C contacts, X force arrows; ESC closes.
  */
-public final class ReplayInput {
+public final class ReplayInput implements WindowInput {
     /** The time slider's height, screen units. */
     public static final int BAR_HEIGHT = 24;
     /** The slider's margin left and right, screen units. */
     public static final int BAR_MARGIN = 12;
 
     private final Playback playback;
-    private final List<Camera> cameras;
+    private final CameraGestures camera;
     private ViewOptions options;
-    private int keyView;
     private boolean closeRequested;
-    private Gesture gesture;
-    private double lastX;
-    private double lastY;
+    private boolean scrubbing;
     private int windowWidth;
     private int windowHeight;
-
-    private enum Gesture { ORBIT, PAN, SCRUB }
-
-    private int gestureView;
 
     ReplayInput(Playback playback, List<Camera> cameras, ViewOptions options, int width,
             int height) {
         this.playback = playback;
-        this.cameras = cameras;
         this.options = options;
+        this.camera = new CameraGestures(cameras, () -> this.options.split(), width, height);
         resized(width, height);
     }
 
@@ -77,9 +57,11 @@ public final class ReplayInput {
      * @param width screen units
      * @param height screen units
      */
+    @Override
     public void resized(int width, int height) {
         windowWidth = Math.max(1, width);
         windowHeight = Math.max(1, height);
+        camera.resized(width, height);
     }
 
     /**
@@ -114,17 +96,17 @@ public final class ReplayInput {
      * @param x window x
      * @param y window y
      */
+    @Override
     public void pressed(int button, int mods, double x, double y) {
-        lastX = x;
-        lastY = y;
-        gestureView = viewAt(x);
+        int view = camera.pressedAt(x, y);
+        scrubbing = false;
         if (button == GLFW_MOUSE_BUTTON_LEFT && onSlider(y)) {
-            gesture = Gesture.SCRUB;
+            scrubbing = true;
             scrubTo(x);
-        } else if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT) == 0) {
-            gesture = Gesture.ORBIT;
+        } else if (CameraGestures.orbits(button, mods)) {
+            camera.orbit(view);
         } else {
-            gesture = Gesture.PAN;
+            camera.pan(view);
         }
     }
 
@@ -134,18 +116,11 @@ public final class ReplayInput {
      * @param x window x
      * @param y window y
      */
+    @Override
     public void moved(double x, double y) {
-        double dx = x - lastX;
-        double dy = y - lastY;
-        lastX = x;
-        lastY = y;
-        if (gesture == Gesture.SCRUB) {
+        camera.moved(x, y);
+        if (scrubbing) {
             scrubTo(x);
-        } else if (gesture == Gesture.ORBIT) {
-            cameras.get(gestureView).orbit(-dx * ViewerInput.ORBIT_DEGREES_PER_PIXEL,
-                    dy * ViewerInput.ORBIT_DEGREES_PER_PIXEL);
-        } else if (gesture == Gesture.PAN) {
-            cameras.get(gestureView).pan(dx / windowHeight, -dy / windowHeight);
         }
     }
 
@@ -154,8 +129,10 @@ public final class ReplayInput {
      *
      * @param button the GLFW button
      */
+    @Override
     public void released(int button) {
-        gesture = null;
+        scrubbing = false;
+        camera.released();
     }
 
     /**
@@ -164,8 +141,9 @@ public final class ReplayInput {
      * @param notches positive away from the user (zoom in)
      * @param x window x
      */
+    @Override
     public void scrolled(double notches, double x) {
-        cameras.get(viewAt(x)).zoom(Math.pow(ViewerInput.ZOOM_STEP, notches));
+        camera.scrolled(notches, x);
     }
 
     /**
@@ -173,9 +151,11 @@ public final class ReplayInput {
      *
      * @param key the GLFW key
      */
+    @Override
     public void key(int key) {
-        Camera c = cameras.get(keyView);
-        double step = c.distance() * ViewerInput.FLY_FRACTION;
+        if (camera.key(key)) {
+            return;
+        }
         switch (key) {
             case GLFW_KEY_ESCAPE -> closeRequested = true;
             case GLFW_KEY_SPACE -> playback.togglePlaying();
@@ -187,19 +167,9 @@ public final class ReplayInput {
             case GLFW_KEY_END -> playback.seekFraction(1);
             case GLFW_KEY_UP -> playback.scaleSpeed(2);
             case GLFW_KEY_DOWN -> playback.scaleSpeed(0.5);
-            case GLFW_KEY_W -> c.fly(step, 0, 0);
-            case GLFW_KEY_S -> c.fly(-step, 0, 0);
-            case GLFW_KEY_A -> c.fly(0, -step, 0);
-            case GLFW_KEY_D -> c.fly(0, step, 0);
-            case GLFW_KEY_Q -> c.fly(0, 0, -step);
-            case GLFW_KEY_E -> c.fly(0, 0, step);
-            case GLFW_KEY_EQUAL, GLFW_KEY_KP_ADD -> c.zoom(ViewerInput.ZOOM_STEP);
-            case GLFW_KEY_MINUS, GLFW_KEY_KP_SUBTRACT -> c.zoom(1 / ViewerInput.ZOOM_STEP);
-            case GLFW_KEY_R -> c.reset();
-            case GLFW_KEY_TAB -> keyView = options.split() ? 1 - keyView : 0;
             case GLFW_KEY_V -> {
                 options = options.toggleSplit();
-                keyView = 0;
+                camera.splitChanged();
             }
             case GLFW_KEY_F -> options = options.toggleWireframe();
             case GLFW_KEY_C -> options = options.toggleContacts();
@@ -208,11 +178,6 @@ public final class ReplayInput {
                 // other keys do nothing
             }
         }
-    }
-
-    private int viewAt(double x) {
-        int[][] v = SceneRenderer.viewports(options.split(), windowWidth, windowHeight);
-        return v.length > 1 && x >= v[1][0] ? 1 : 0;
     }
 
     /**
@@ -229,6 +194,7 @@ public final class ReplayInput {
      *
      * @return true once asked
      */
+    @Override
     public boolean closeRequested() {
         return closeRequested;
     }

@@ -1,23 +1,5 @@
 package org.graspsim.view;
 
-import static org.lwjgl.glfw.GLFW.GLFW_PRESS;
-import static org.lwjgl.glfw.GLFW.GLFW_RELEASE;
-import static org.lwjgl.glfw.GLFW.GLFW_REPEAT;
-import static org.lwjgl.glfw.GLFW.glfwGetCursorPos;
-import static org.lwjgl.glfw.GLFW.glfwGetFramebufferSize;
-import static org.lwjgl.glfw.GLFW.glfwGetWindowSize;
-import static org.lwjgl.glfw.GLFW.glfwPollEvents;
-import static org.lwjgl.glfw.GLFW.glfwSetCursorPosCallback;
-import static org.lwjgl.glfw.GLFW.glfwSetKeyCallback;
-import static org.lwjgl.glfw.GLFW.glfwSetMouseButtonCallback;
-import static org.lwjgl.glfw.GLFW.glfwSetScrollCallback;
-import static org.lwjgl.glfw.GLFW.glfwSetWindowShouldClose;
-import static org.lwjgl.glfw.GLFW.glfwSetWindowSizeCallback;
-import static org.lwjgl.glfw.GLFW.glfwSetWindowTitle;
-import static org.lwjgl.glfw.GLFW.glfwSwapBuffers;
-import static org.lwjgl.glfw.GLFW.glfwSwapInterval;
-import static org.lwjgl.glfw.GLFW.glfwWaitEventsTimeout;
-import static org.lwjgl.glfw.GLFW.glfwWindowShouldClose;
 import static org.lwjgl.opengl.GL11.GL_DEPTH_TEST;
 import static org.lwjgl.opengl.GL11.GL_LIGHTING;
 import static org.lwjgl.opengl.GL11.GL_MODELVIEW;
@@ -33,14 +15,10 @@ import static org.lwjgl.opengl.GL11.glOrtho;
 import static org.lwjgl.opengl.GL11.glVertex2d;
 import static org.lwjgl.opengl.GL11.glViewport;
 
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Locale;
 import org.graspsim.sim.SceneSnapshot;
 import org.graspsim.sim.SceneTimeline;
 import org.graspsim.world.AssembledWorld;
-import org.lwjgl.glfw.Callbacks;
-import org.lwjgl.system.MemoryStack;
 
 /**
  * The replay window (thesis 4.1.7): shows a recorded {@link SceneTimeline} without physics,
@@ -49,30 +27,20 @@ import org.lwjgl.system.MemoryStack;
  * run and close it on one thread (GLFW's rule).
  */
 public final class ReplayViewer implements AutoCloseable {
-    private static final double TITLE_RATE = 4;
-
-    private final GlfwSession glfw;
-    private final SceneRenderer renderer;
-    private final List<Camera> cameras = new ArrayList<>();
+    private final ViewerWindow window;
     private final ReplayInput input;
     private final String name;
     private long lastFrameNanos;
-    private long lastTitleNanos;
     private int shownIndex = -1;
     private SceneSnapshot shown;
-    private boolean closed;
 
-    private ReplayViewer(GlfwSession glfw, AssembledWorld world, SceneTimeline timeline,
-            String name, int width, int height) {
-        this.glfw = glfw;
+    private ReplayViewer(ViewerWindow window, SceneTimeline timeline, String name, int width,
+            int height) {
+        this.window = window;
         this.name = name;
-        this.renderer = new SceneRenderer(world);
-        Camera first = Camera.of(world.config().camera());
-        cameras.add(first);
-        cameras.add(first.turned(90));
-        this.input = new ReplayInput(new Playback(timeline), cameras,
+        this.input = new ReplayInput(new Playback(timeline), window.cameras(),
                 ViewOptions.DEFAULT.toggleContacts(), width, height);
-        installCallbacks();
+        window.listen(input);
     }
 
     /**
@@ -89,42 +57,8 @@ public final class ReplayViewer implements AutoCloseable {
      */
     public static ReplayViewer open(AssembledWorld world, SceneTimeline timeline, String name,
             int width, int height, boolean visible) {
-        GlfwSession glfw = GlfwSession.open(width, height, "graspsim replay: " + name, visible,
-                4);
-        try {
-            glfwSwapInterval(1);
-            return new ReplayViewer(glfw, world, timeline, name, width, height);
-        } catch (RuntimeException e) {
-            glfw.close();
-            throw e;
-        }
-    }
-
-    private void installCallbacks() {
-        long w = glfw.window();
-        glfwSetKeyCallback(w, (win, key, scancode, action, mods) -> {
-            if (action == GLFW_PRESS || action == GLFW_REPEAT) {
-                input.key(key);
-            }
-        });
-        glfwSetMouseButtonCallback(w, (win, button, action, mods) -> {
-            double[] x = new double[1];
-            double[] y = new double[1];
-            glfwGetCursorPos(win, x, y);
-            if (action == GLFW_PRESS) {
-                input.pressed(button, mods, x[0], y[0]);
-            } else if (action == GLFW_RELEASE) {
-                input.released(button);
-            }
-        });
-        glfwSetCursorPosCallback(w, (win, x, y) -> input.moved(x, y));
-        glfwSetScrollCallback(w, (win, dx, dy) -> {
-            double[] x = new double[1];
-            double[] y = new double[1];
-            glfwGetCursorPos(win, x, y);
-            input.scrolled(dy, x[0]);
-        });
-        glfwSetWindowSizeCallback(w, (win, width, height) -> input.resized(width, height));
+        return ViewerWindow.open(world, "graspsim replay: " + name, width, height, visible,
+                w -> new ReplayViewer(w, timeline, name, width, height));
     }
 
     /** Shows frames until the window is closed (its close button or ESC). */
@@ -148,24 +82,10 @@ public final class ReplayViewer implements AutoCloseable {
         }
         lastFrameNanos = start;
         SceneSnapshot s = current();
-        int[] fb = framebufferSize();
-        renderer.render(s, cameras, fb[0], fb[1], input.options());
+        int[] fb = window.framebufferSize();
+        window.renderer().render(s, window.cameras(), fb[0], fb[1], input.options());
         drawSlider(fb[0], fb[1], p.fraction());
-        glfwSwapBuffers(glfw.window());
-        if (start - lastTitleNanos >= 1e9 / TITLE_RATE) {
-            lastTitleNanos = start;
-            glfwSetWindowTitle(glfw.window(), statusLine(name, p, s));
-        }
-        double left = 1 / Viewer.FRAME_RATE - (System.nanoTime() - start) / 1e9;
-        if (left > 0) {
-            glfwWaitEventsTimeout(left);
-        } else {
-            glfwPollEvents();
-        }
-        if (input.closeRequested()) {
-            glfwSetWindowShouldClose(glfw.window(), true);
-        }
-        return !glfwWindowShouldClose(glfw.window());
+        return window.endFrame(start, Viewer.FRAME_RATE, () -> statusLine(name, p, s));
     }
 
     /**
@@ -235,27 +155,13 @@ public final class ReplayViewer implements AutoCloseable {
                 : String.format(Locale.ROOT, "1/%.0f", 1 / v);
     }
 
-    private int[] framebufferSize() {
-        try (MemoryStack stack = MemoryStack.stackPush()) {
-            var w = stack.mallocInt(1);
-            var h = stack.mallocInt(1);
-            glfwGetFramebufferSize(glfw.window(), w, h);
-            return new int[] {Math.max(1, w.get(0)), Math.max(1, h.get(0))};
-        }
-    }
-
     /**
      * The window's size in screen units.
      *
      * @return {width, height}
      */
     public int[] windowSize() {
-        try (MemoryStack stack = MemoryStack.stackPush()) {
-            var w = stack.mallocInt(1);
-            var h = stack.mallocInt(1);
-            glfwGetWindowSize(glfw.window(), w, h);
-            return new int[] {w.get(0), h.get(0)};
-        }
+        return window.windowSize();
     }
 
     /**
@@ -274,20 +180,12 @@ public final class ReplayViewer implements AutoCloseable {
      * @return the camera
      */
     public Camera camera(int view) {
-        return cameras.get(view);
+        return window.cameras().get(view);
     }
 
     /** Closes the window and frees its display lists and callbacks. */
     @Override
     public void close() {
-        if (closed) {
-            return;
-        }
-        closed = true;
-        if (glfw.isOpen()) {
-            renderer.close();
-            Callbacks.glfwFreeCallbacks(glfw.window());
-        }
-        glfw.close();
+        window.close();
     }
 }

@@ -1,34 +1,13 @@
 package org.graspsim.view;
 
-import static org.lwjgl.glfw.GLFW.GLFW_PRESS;
-import static org.lwjgl.glfw.GLFW.GLFW_RELEASE;
-import static org.lwjgl.glfw.GLFW.GLFW_REPEAT;
-import static org.lwjgl.glfw.GLFW.glfwGetFramebufferSize;
-import static org.lwjgl.glfw.GLFW.glfwGetWindowSize;
-import static org.lwjgl.glfw.GLFW.glfwPollEvents;
-import static org.lwjgl.glfw.GLFW.glfwSetCursorPosCallback;
-import static org.lwjgl.glfw.GLFW.glfwSetKeyCallback;
-import static org.lwjgl.glfw.GLFW.glfwSetMouseButtonCallback;
-import static org.lwjgl.glfw.GLFW.glfwSetScrollCallback;
-import static org.lwjgl.glfw.GLFW.glfwSetWindowShouldClose;
-import static org.lwjgl.glfw.GLFW.glfwSetWindowSizeCallback;
-import static org.lwjgl.glfw.GLFW.glfwSetWindowTitle;
-import static org.lwjgl.glfw.GLFW.glfwSwapBuffers;
-import static org.lwjgl.glfw.GLFW.glfwSwapInterval;
-import static org.lwjgl.glfw.GLFW.glfwWaitEventsTimeout;
-import static org.lwjgl.glfw.GLFW.glfwWindowShouldClose;
 import static org.lwjgl.opengl.GL11.GL_COLOR_BUFFER_BIT;
 import static org.lwjgl.opengl.GL11.glClear;
 import static org.lwjgl.opengl.GL11.glClearColor;
 
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Locale;
 import org.graspsim.sim.SceneSnapshot;
 import org.graspsim.sim.SimulationRunner;
 import org.graspsim.world.AssembledWorld;
-import org.lwjgl.glfw.Callbacks;
-import org.lwjgl.system.MemoryStack;
 
 /**
  * The 3D output window (thesis 4.1.8, 6.7): draws the latest snapshot a
@@ -42,31 +21,21 @@ import org.lwjgl.system.MemoryStack;
 public final class Viewer implements AutoCloseable {
     /** Frames per second the viewer aims at. */
     public static final double FRAME_RATE = 60;
-    /** How often the title (status line) changes, per second. */
-    private static final double TITLE_RATE = 4;
     /** Frames per second while rendering is off. */
     private static final double IDLE_RATE = 10;
 
-    private final GlfwSession glfw;
-    private final SceneRenderer renderer;
+    private final ViewerWindow window;
     private final SimulationRunner runner;
-    private final List<Camera> cameras = new ArrayList<>();
     private final ViewerInput input;
     private final String name;
-    private long lastTitleNanos;
-    private boolean closed;
 
-    private Viewer(GlfwSession glfw, AssembledWorld world, SimulationRunner runner,
-            ViewOptions options, String name, int width, int height) {
-        this.glfw = glfw;
+    private Viewer(ViewerWindow window, SimulationRunner runner, ViewOptions options,
+            String name, int width, int height) {
+        this.window = window;
         this.runner = runner;
         this.name = name;
-        this.renderer = new SceneRenderer(world);
-        Camera first = Camera.of(world.config().camera());
-        cameras.add(first);
-        cameras.add(first.turned(90));
-        this.input = new ViewerInput(runner, cameras, options, width, height);
-        installCallbacks();
+        this.input = new ViewerInput(runner, window.cameras(), options, width, height);
+        window.listen(input);
     }
 
     /**
@@ -84,41 +53,8 @@ public final class Viewer implements AutoCloseable {
      */
     public static Viewer open(AssembledWorld world, SimulationRunner runner, ViewOptions options,
             String name, int width, int height, boolean visible) {
-        GlfwSession glfw = GlfwSession.open(width, height, "graspsim: " + name, visible, 4);
-        try {
-            glfwSwapInterval(1);
-            return new Viewer(glfw, world, runner, options, name, width, height);
-        } catch (RuntimeException e) {
-            glfw.close();
-            throw e;
-        }
-    }
-
-    private void installCallbacks() {
-        long w = glfw.window();
-        glfwSetKeyCallback(w, (win, key, scancode, action, mods) -> {
-            if (action == GLFW_PRESS || action == GLFW_REPEAT) {
-                input.key(key);
-            }
-        });
-        glfwSetMouseButtonCallback(w, (win, button, action, mods) -> {
-            double[] x = new double[1];
-            double[] y = new double[1];
-            org.lwjgl.glfw.GLFW.glfwGetCursorPos(win, x, y);
-            if (action == GLFW_PRESS) {
-                input.pressed(button, mods, x[0], y[0]);
-            } else if (action == GLFW_RELEASE) {
-                input.released(button);
-            }
-        });
-        glfwSetCursorPosCallback(w, (win, x, y) -> input.moved(x, y));
-        glfwSetScrollCallback(w, (win, dx, dy) -> {
-            double[] x = new double[1];
-            double[] y = new double[1];
-            org.lwjgl.glfw.GLFW.glfwGetCursorPos(win, x, y);
-            input.scrolled(dy, x[0]);
-        });
-        glfwSetWindowSizeCallback(w, (win, width, height) -> input.resized(width, height));
+        return ViewerWindow.open(world, "graspsim: " + name, width, height, visible,
+                w -> new Viewer(w, runner, options, name, width, height));
     }
 
     /** Shows frames until the window is closed (its close button or ESC). */
@@ -138,35 +74,15 @@ public final class Viewer implements AutoCloseable {
         long start = System.nanoTime();
         SceneSnapshot s = runner.snapshot();
         ViewOptions options = input.options();
-        int[] fb = framebufferSize();
+        int[] fb = window.framebufferSize();
         if (options.rendering()) {
-            renderer.render(s, cameras, fb[0], fb[1], options);
+            window.renderer().render(s, window.cameras(), fb[0], fb[1], options);
         } else {
             glClearColor(0.05f, 0.05f, 0.05f, 1);
             glClear(GL_COLOR_BUFFER_BIT);
         }
-        glfwSwapBuffers(glfw.window());
-        updateTitle(s, options, start);
-        double rate = options.rendering() ? FRAME_RATE : IDLE_RATE;
-        double left = 1 / rate - (System.nanoTime() - start) / 1e9;
-        if (left > 0) {
-            glfwWaitEventsTimeout(left);
-        } else {
-            glfwPollEvents();
-        }
-        if (input.closeRequested()) {
-            glfwSetWindowShouldClose(glfw.window(), true);
-        }
-        return !glfwWindowShouldClose(glfw.window());
-    }
-
-    private int[] framebufferSize() {
-        try (MemoryStack stack = MemoryStack.stackPush()) {
-            var w = stack.mallocInt(1);
-            var h = stack.mallocInt(1);
-            glfwGetFramebufferSize(glfw.window(), w, h);
-            return new int[] {Math.max(1, w.get(0)), Math.max(1, h.get(0))};
-        }
+        return window.endFrame(start, options.rendering() ? FRAME_RATE : IDLE_RATE,
+                () -> statusLine(name, s, options));
     }
 
     /**
@@ -175,20 +91,7 @@ public final class Viewer implements AutoCloseable {
      * @return {width, height}
      */
     public int[] windowSize() {
-        try (MemoryStack stack = MemoryStack.stackPush()) {
-            var w = stack.mallocInt(1);
-            var h = stack.mallocInt(1);
-            glfwGetWindowSize(glfw.window(), w, h);
-            return new int[] {w.get(0), h.get(0)};
-        }
-    }
-
-    private void updateTitle(SceneSnapshot s, ViewOptions options, long now) {
-        if (now - lastTitleNanos < 1e9 / TITLE_RATE) {
-            return;
-        }
-        lastTitleNanos = now;
-        glfwSetWindowTitle(glfw.window(), statusLine(name, s, options));
+        return window.windowSize();
     }
 
     /**
@@ -235,7 +138,7 @@ public final class Viewer implements AutoCloseable {
      * @return the camera (mutable view state of this thread)
      */
     public Camera camera(int view) {
-        return cameras.get(view);
+        return window.cameras().get(view);
     }
 
     /**
@@ -244,7 +147,7 @@ public final class Viewer implements AutoCloseable {
      * @return false after {@link #close()}
      */
     public boolean isOpen() {
-        return !closed;
+        return window.isOpen();
     }
 
     /**
@@ -253,20 +156,12 @@ public final class Viewer implements AutoCloseable {
      * @return the count; 0 after {@link #close()}
      */
     public int displayLists() {
-        return renderer.displayLists();
+        return window.renderer().displayLists();
     }
 
     /** Closes the window, frees its display lists and callbacks and terminates GLFW. */
     @Override
     public void close() {
-        if (closed) {
-            return;
-        }
-        closed = true;
-        if (glfw.isOpen()) {
-            renderer.close();
-            Callbacks.glfwFreeCallbacks(glfw.window());
-        }
-        glfw.close();
+        window.close();
     }
 }

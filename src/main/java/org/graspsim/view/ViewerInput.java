@@ -1,32 +1,18 @@
 package org.graspsim.view;
 
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_A;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_C;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_D;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_DOWN;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_E;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_EQUAL;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_ESCAPE;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_F;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_KP_ADD;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_KP_SUBTRACT;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_LEFT;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_MINUS;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_N;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_O;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_Q;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_R;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_RIGHT;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_S;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_SPACE;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_T;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_TAB;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_UP;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_V;
-import static org.lwjgl.glfw.GLFW.GLFW_KEY_W;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_X;
-import static org.lwjgl.glfw.GLFW.GLFW_MOD_SHIFT;
-import static org.lwjgl.glfw.GLFW.GLFW_MOUSE_BUTTON_LEFT;
 
 import java.util.List;
 import java.util.Optional;
@@ -49,44 +35,26 @@ import org.graspsim.sim.SimulationRunner;
  * points, X force arrows, O rendering on or off; SPACE runs or pauses, N single-steps, T real
  * time on or off; ESC closes.
  */
-public final class ViewerInput {
-    /** Degrees of orbit per pixel of mouse motion. */
-    static final double ORBIT_DEGREES_PER_PIXEL = 0.4;
+public final class ViewerInput implements WindowInput {
     /** Degrees of orbit per arrow key press. */
     static final double ORBIT_KEY_DEGREES = 5;
-    /** Fraction of the distance to the target flown per key press. */
-    static final double FLY_FRACTION = 0.05;
-    /** Zoom factor per wheel notch or key press. */
-    static final double ZOOM_STEP = 0.9;
     private static final long PICK_TIMEOUT_MILLIS = 1000;
     private static final System.Logger LOG = System.getLogger(ViewerInput.class.getName());
 
     private final SimulationRunner runner;
-    private final List<Camera> cameras;
+    private final CameraGestures camera;
     private volatile ViewOptions options;
-    private int keyView;
     private boolean closeRequested;
-    private Gesture gesture;
-    private double lastX;
-    private double lastY;
-    private int windowWidth;
-    private int windowHeight;
+    private Drag drag;
 
-    /** What a held mouse button is doing. */
-    private sealed interface Gesture {}
-
-    private record Orbit(int view) implements Gesture {}
-
-    private record Pan(int view) implements Gesture {}
-
-    private record Drag(int view, Grab grab) implements Gesture {}
+    /** A dynamic body held by the left button, in a view. */
+    private record Drag(int view, Grab grab) {}
 
     ViewerInput(SimulationRunner runner, List<Camera> cameras, ViewOptions options, int width,
             int height) {
         this.runner = runner;
-        this.cameras = cameras;
         this.options = options;
-        resized(width, height);
+        this.camera = new CameraGestures(cameras, () -> this.options.split(), width, height);
     }
 
     /**
@@ -95,9 +63,9 @@ public final class ViewerInput {
      * @param width window width, screen units
      * @param height window height
      */
+    @Override
     public void resized(int width, int height) {
-        windowWidth = Math.max(1, width);
-        windowHeight = Math.max(1, height);
+        camera.resized(width, height);
     }
 
     /**
@@ -108,15 +76,19 @@ public final class ViewerInput {
      * @param x window x
      * @param y window y
      */
+    @Override
     public void pressed(int button, int mods, double x, double y) {
-        lastX = x;
-        lastY = y;
-        int view = viewAt(x);
-        if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT) == 0) {
+        int view = camera.pressedAt(x, y);
+        drag = null;
+        if (CameraGestures.orbits(button, mods)) {
             Optional<Grab> grab = pick(view, x, y);
-            gesture = grab.<Gesture>map(g -> new Drag(view, g)).orElse(new Orbit(view));
+            if (grab.isPresent()) {
+                drag = new Drag(view, grab.get());
+            } else {
+                camera.orbit(view);
+            }
         } else {
-            gesture = new Pan(view);
+            camera.pan(view);
         }
     }
 
@@ -126,18 +98,11 @@ public final class ViewerInput {
      * @param x window x
      * @param y window y
      */
+    @Override
     public void moved(double x, double y) {
-        double dx = x - lastX;
-        double dy = y - lastY;
-        lastX = x;
-        lastY = y;
-        if (gesture instanceof Orbit o) {
-            cameras.get(o.view()).orbit(-dx * ORBIT_DEGREES_PER_PIXEL,
-                    dy * ORBIT_DEGREES_PER_PIXEL);
-        } else if (gesture instanceof Pan p) {
-            cameras.get(p.view()).pan(dx / windowHeight, -dy / windowHeight);
-        } else if (gesture instanceof Drag d) {
-            runner.dragTo(dragTarget(d, x, y));
+        camera.moved(x, y);
+        if (drag != null) {
+            runner.dragTo(dragTarget(drag, x, y));
         }
     }
 
@@ -146,11 +111,13 @@ public final class ViewerInput {
      *
      * @param button the GLFW button
      */
+    @Override
     public void released(int button) {
-        if (gesture instanceof Drag) {
+        if (drag != null) {
             runner.release();
         }
-        gesture = null;
+        drag = null;
+        camera.released();
     }
 
     /**
@@ -159,8 +126,9 @@ public final class ViewerInput {
      * @param notches positive away from the user (zoom in)
      * @param x window x of the pointer
      */
+    @Override
     public void scrolled(double notches, double x) {
-        cameras.get(viewAt(x)).zoom(Math.pow(ZOOM_STEP, notches));
+        camera.scrolled(notches, x);
     }
 
     /**
@@ -168,28 +136,21 @@ public final class ViewerInput {
      *
      * @param key the GLFW key
      */
+    @Override
     public void key(int key) {
-        Camera c = cameras.get(keyView);
-        double step = c.distance() * FLY_FRACTION;
+        if (camera.key(key)) {
+            return;
+        }
+        Camera c = camera.keyCamera();
         switch (key) {
             case GLFW_KEY_ESCAPE -> closeRequested = true;
-            case GLFW_KEY_W -> c.fly(step, 0, 0);
-            case GLFW_KEY_S -> c.fly(-step, 0, 0);
-            case GLFW_KEY_A -> c.fly(0, -step, 0);
-            case GLFW_KEY_D -> c.fly(0, step, 0);
-            case GLFW_KEY_Q -> c.fly(0, 0, -step);
-            case GLFW_KEY_E -> c.fly(0, 0, step);
             case GLFW_KEY_LEFT -> c.orbit(-ORBIT_KEY_DEGREES, 0);
             case GLFW_KEY_RIGHT -> c.orbit(ORBIT_KEY_DEGREES, 0);
             case GLFW_KEY_UP -> c.orbit(0, ORBIT_KEY_DEGREES);
             case GLFW_KEY_DOWN -> c.orbit(0, -ORBIT_KEY_DEGREES);
-            case GLFW_KEY_EQUAL, GLFW_KEY_KP_ADD -> c.zoom(ZOOM_STEP);
-            case GLFW_KEY_MINUS, GLFW_KEY_KP_SUBTRACT -> c.zoom(1 / ZOOM_STEP);
-            case GLFW_KEY_R -> c.reset();
-            case GLFW_KEY_TAB -> keyView = options.split() ? 1 - keyView : 0;
             case GLFW_KEY_V -> {
                 changeOptions(ViewOptions::toggleSplit);
-                keyView = 0;
+                camera.splitChanged();
             }
             case GLFW_KEY_F -> changeOptions(ViewOptions::toggleWireframe);
             case GLFW_KEY_C -> changeOptions(ViewOptions::toggleContacts);
@@ -228,6 +189,7 @@ public final class ViewerInput {
      *
      * @return true once asked
      */
+    @Override
     public boolean closeRequested() {
         return closeRequested;
     }
@@ -247,7 +209,7 @@ public final class ViewerInput {
      * @return the grab, while the left button holds a body
      */
     public Optional<Grab> grab() {
-        return gesture instanceof Drag d ? Optional.of(d.grab()) : Optional.empty();
+        return drag != null ? Optional.of(drag.grab()) : Optional.empty();
     }
 
     /**
@@ -256,22 +218,12 @@ public final class ViewerInput {
      * @return the target, world frame, cm, while a body is dragged
      */
     public Optional<Vec3> dragTarget() {
-        return gesture instanceof Drag d ? Optional.of(dragTarget(d, lastX, lastY))
+        return drag != null ? Optional.of(dragTarget(drag, camera.lastX(), camera.lastY()))
                 : Optional.empty();
     }
 
-    private int viewAt(double x) {
-        int[][] v = SceneRenderer.viewports(options.split(), windowWidth, windowHeight);
-        return v.length > 1 && x >= v[1][0] ? 1 : 0;
-    }
-
-    private Ray rayAt(int view, double x, double y) {
-        int[] v = SceneRenderer.viewports(options.split(), windowWidth, windowHeight)[view];
-        return cameras.get(view).ray(x - v[0], y, v[2], v[3]);
-    }
-
     private Optional<Grab> pick(int view, double x, double y) {
-        Ray r = rayAt(view, x, y);
+        Ray r = camera.rayAt(view, x, y);
         try {
             return runner.grab(r.origin(), r.at(Camera.FAR))
                     .get(PICK_TIMEOUT_MILLIS, TimeUnit.MILLISECONDS);
@@ -288,7 +240,7 @@ public final class ViewerInput {
     }
 
     private Vec3 dragTarget(Drag d, double x, double y) {
-        Camera c = cameras.get(d.view());
-        return c.onImagePlane(rayAt(d.view(), x, y), d.grab().point());
+        Camera c = camera.camera(d.view());
+        return c.onImagePlane(camera.rayAt(d.view(), x, y), d.grab().point());
     }
 }
