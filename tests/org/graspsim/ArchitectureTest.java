@@ -13,7 +13,8 @@ import org.junit.jupiter.api.Test;
 /**
  * The package dependencies point one way (STYLE.md): only {@code physics} touches JBullet and
  * vecmath; the world description knows nothing of physics or the simulator; physics nothing of
- * the simulator; the viewer and the panel nothing of physics.
+ * the simulator; the viewer and the panel nothing of physics, and the panel no Robot
+ * implementation.
  */
 class ArchitectureTest {
     private static final Path SOURCES = Path.of(System.getProperty("graspsim.root", "."),
@@ -57,7 +58,9 @@ class ArchitectureTest {
         assertEquals(List.of(), offenders("physics", "org.graspsim.sim", "org.graspsim.view",
                 "org.graspsim.ui", "org.graspsim.app", "org.graspsim.robot"));
         assertEquals(List.of(), offenders("view", "org.graspsim.physics"));
-        assertEquals(List.of(), offenders("ui", "org.graspsim.physics"));
+        // the panel talks to the Robot interface and the runner only
+        assertEquals(List.of(), offenders("ui", "org.graspsim.physics", "org.graspsim.robot.sim",
+                "org.graspsim.robot.mock", "org.graspsim.robot.real"));
         assertEquals(List.of(), offenders("core", "org.graspsim.world", "org.graspsim.physics",
                 "org.graspsim.sim"));
     }
