@@ -290,19 +290,29 @@ public final class WorldAssembler {
     }
 
     private Optional<Resolved> resolve(Node node, String name, SourceLocation where) {
+        return resolve(node, name, where, problems);
+    }
+
+    /** Resolves without reporting (the caller decides what a failure means). */
+    private Optional<Resolved> resolveQuietly(Node node, String name) {
+        return resolve(node, name, node.proto.where(), new ArrayList<>());
+    }
+
+    private Optional<Resolved> resolve(Node node, String name, SourceLocation where,
+            List<Problem> sink) {
         for (int hops = 0; hops < MAX_DEPTH; hops++) {
             Optional<ConnectorSpec> decl = node.proto.connector(name);
             if (decl.isEmpty()) {
-                error(where, "instance '" + node.path + "' (prototype '" + node.proto.name()
-                        + "') has no connector '" + name + "'; it has: " + connectorNames(node));
+                sink.add(new Problem(where, "instance '" + node.path + "' (prototype '"
+                        + node.proto.name() + "') has no connector '" + name + "'; it has: " + connectorNames(node)));
                 return Optional.empty();
             }
             ConnectorSpec d = decl.get();
             if (!d.isExport()) {
                 if (!node.hasBody()) {
-                    error(d.where(), "connector '" + d.name() + "' of prototype '"
+                    sink.add(new Problem(d.where(), "connector '" + d.name() + "' of prototype '"
                             + node.proto.name() + "' has no body to sit on (the prototype has no"
-                            + " geometry); export a nested instance's connector with instance=");
+                            + " geometry); export a nested instance's connector with instance="));
                     return Optional.empty();
                 }
                 Pose frame = node.pose.times(d.pose());
@@ -310,15 +320,16 @@ public final class WorldAssembler {
             }
             Node inner = node.children.get(d.instance().get());
             if (inner == null) {
-                error(d.where(), "connector '" + d.name() + "' exports instance '"
+                sink.add(new Problem(d.where(), "connector '" + d.name() + "' exports instance '"
                         + d.instance().get() + "', which prototype '" + node.proto.name()
-                        + "' does not have");
+                        + "' does not have"));
                 return Optional.empty();
             }
             name = d.target().orElse(d.base() ? baseName(inner) : d.name());
             node = inner;
         }
-        error(where, "connector exports nested deeper than " + MAX_DEPTH + " levels");
+        sink.add(new Problem(where, "connector exports nested deeper than " + MAX_DEPTH
+                + " levels"));
         return Optional.empty();
     }
 
@@ -336,11 +347,7 @@ public final class WorldAssembler {
         }
         List<Resolved> free = new ArrayList<>();
         for (ConnectorSpec d : parent.proto.connectors()) {
-            List<Problem> saved = new ArrayList<>(problems);
-            Optional<Resolved> r = resolve(parent, d.name(), c.where());
-            problems.clear();
-            problems.addAll(saved);
-            r.filter(x -> !usedConnectors.containsKey(x.key())).ifPresent(free::add);
+            resolveQuietly(parent, d.name()).filter(x -> !usedConnectors.containsKey(x.key())).ifPresent(free::add);
         }
         if (free.size() == 1) {
             return Optional.of(free.get(0));
@@ -545,11 +552,7 @@ public final class WorldAssembler {
                     + connectorNames(n) + ")");
             return Optional.empty();
         }
-        List<Problem> saved = new ArrayList<>(problems);
-        Optional<Resolved> r = resolve(n, connector, d.where());
-        problems.clear();
-        problems.addAll(saved);
-        String joint = r.map(x -> x.node.jointAtConnector.get(x.decl.name())).orElse(null);
+        String joint = resolveQuietly(n, connector).map(x -> x.node.jointAtConnector.get(x.decl.name())).orElse(null);
         if (joint == null) {
             error(d.where(), "'" + d.name() + "' refers to connector '" + connector + "' of '"
                     + n.path + "', but nothing is connected there, so there is no joint");
