@@ -31,7 +31,7 @@ final class MeshGeometry {
     private final Map<String, MeshLoad> cache = new HashMap<>();
 
     /** A mesh ready to become part of a body, in its geometry block's frame. */
-    record Prepared(TriangleMesh mesh, MassProperties.Part part, Vec3 centre, Mat3 inertia,
+    record Prepared(TriangleMesh mesh, BodyMass.Part part, Vec3 centre, Mat3 inertia,
             Shape.Collision collision, MeshInfo info, java.util.List<Vec3> hull) {}
 
     Prepared prepare(GeometrySpec g, boolean isStatic) {
@@ -60,7 +60,7 @@ final class MeshGeometry {
                 load.degenerateTriangles(), kind, auto, hull.size(), tolerance,
                 mp.method() == org.graspsim.mesh.MassProperties.Method.SURFACE, load.warnings(),
                 (System.nanoTime() - start) / 1e9);
-        MassProperties.Part part = MassProperties.Part.of(g.mass(), g.pose(), centre, inertia);
+        BodyMass.Part part = BodyMass.Part.of(g.mass(), g.pose(), centre, inertia);
         return new Prepared(mesh, part, centre, inertia, collision, info, hull);
     }
 

@@ -15,7 +15,7 @@ import org.graspsim.world.BodyPlan;
 public final class PhysicsBody {
     private final BodyPlan plan;
     private final RigidBody rigidBody;
-    private final MassProperties mass;
+    private final BodyMass mass;
     private final Pose bodyFrameInPrototype;
     private final boolean kinematic;
     private final java.util.List<MeshInfo> meshes;
@@ -24,7 +24,7 @@ public final class PhysicsBody {
     /** torques applied since the last step, as given to JBullet (for state snapshots) */
     private final java.util.List<float[]> pendingTorques = new java.util.ArrayList<>();
 
-    PhysicsBody(BodyPlan plan, RigidBody rigidBody, MassProperties mass, Pose bodyFrameInPrototype,
+    PhysicsBody(BodyPlan plan, RigidBody rigidBody, BodyMass mass, Pose bodyFrameInPrototype,
             boolean kinematic, java.util.List<MeshInfo> meshes) {
         this.plan = plan;
         this.kinematic = kinematic;
@@ -95,7 +95,7 @@ public final class PhysicsBody {
      *
      * @return g, cm, g·cm²
      */
-    public MassProperties massProperties() {
+    public BodyMass massProperties() {
         return mass;
     }
 

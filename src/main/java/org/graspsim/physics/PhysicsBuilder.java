@@ -163,7 +163,7 @@ public final class PhysicsBuilder {
                     + " give every <geometry> a <mass> in g, or make the prototype static"));
             return null;
         }
-        List<MassProperties.Part> parts = new ArrayList<>();
+        List<BodyMass.Part> parts = new ArrayList<>();
         List<MeshGeometry.Prepared> prepared = new ArrayList<>();
         List<MeshInfo> meshInfo = new ArrayList<>();
         for (GeometrySpec g : geometries) {
@@ -177,13 +177,13 @@ public final class PhysicsBuilder {
                 meshInfo.add(p.info());
             } else {
                 prepared.add(null);
-                parts.add(MassProperties.Part.of(g.mass(), g.pose(), Vec3.ZERO,
-                        Mat3.diagonal(MassProperties.primitiveInertia(g.shape(), g.mass()))));
+                parts.add(BodyMass.Part.of(g.mass(), g.pose(), Vec3.ZERO,
+                        Mat3.diagonal(BodyMass.primitiveInertia(g.shape(), g.mass()))));
             }
         }
-        MassProperties mass = massless
-                ? new MassProperties(0, Vec3.ZERO, Mat3.ZERO, Vec3.ZERO, Quat.IDENTITY)
-                : MassProperties.combine(parts);
+        BodyMass mass = massless
+                ? new BodyMass(0, Vec3.ZERO, Mat3.ZERO, Vec3.ZERO, Quat.IDENTITY)
+                : BodyMass.combine(parts);
         Pose frame;
         CollisionShape shape;
         Vec3 inertia;
@@ -192,7 +192,7 @@ public final class PhysicsBuilder {
             GeometrySpec g = geometries.get(0);
             frame = g.pose();
             shape = primitive(g.shape());
-            inertia = massless ? Vec3.ZERO : MassProperties.primitiveInertia(g.shape(), g.mass());
+            inertia = massless ? Vec3.ZERO : BodyMass.primitiveInertia(g.shape(), g.mass());
         } else {
             frame = massless ? Pose.IDENTITY : new Pose(mass.centreOfMass(), mass.principalFrame());
             inertia = mass.principalMoments();

@@ -12,7 +12,7 @@ import javax.xml.stream.XMLStreamWriter;
 import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
-import org.graspsim.physics.MassProperties;
+import org.graspsim.physics.BodyMass;
 import org.graspsim.physics.MeshInfo;
 import org.graspsim.physics.PhysicsBody;
 import org.graspsim.physics.PhysicsJoint;
@@ -125,7 +125,7 @@ public final class StateReport {
 
     private static void writeBody(XMLStreamWriter w, PhysicsBody b) throws XMLStreamException {
         Pose pose = b.pose();
-        MassProperties m = b.massProperties();
+        BodyMass m = b.massProperties();
         Vec3 inertia = b.isStatic() ? Vec3.ZERO : principal(b);
         Vec3 com = b.bodyFrameInPrototype().position();
         Quat q = pose.rotation().canonical();
@@ -175,7 +175,7 @@ public final class StateReport {
 
     /** The inertia about the body frame's axes (the frame JBullet uses). */
     private static Vec3 principal(PhysicsBody b) {
-        MassProperties m = b.massProperties();
+        BodyMass m = b.massProperties();
         Quat r = b.bodyFrameInPrototype().rotation();
         org.graspsim.core.math.Mat3 rm = r.toMatrix();
         org.graspsim.core.math.Mat3 local = rm.transpose().times(m.inertia()).times(rm);

@@ -17,7 +17,7 @@ import org.graspsim.world.Shape;
  * @param principalMoments eigenvalues of {@code inertia} (ascending), g·cm²
  * @param principalFrame the rotation from the principal axes to the prototype frame
  */
-public record MassProperties(
+public record BodyMass(
         double mass, Vec3 centreOfMass, Mat3 inertia, Vec3 principalMoments,
         org.graspsim.core.math.Quat principalFrame) {
 
@@ -28,7 +28,7 @@ public record MassProperties(
      * @param parts the blocks with their own mass properties
      * @return the combination
      */
-    static MassProperties combine(List<Part> parts) {
+    static BodyMass combine(List<Part> parts) {
         double mass = 0;
         Vec3 weighted = Vec3.ZERO;
         for (Part p : parts) {
@@ -41,7 +41,7 @@ public record MassProperties(
             inertia = inertia.plus(p.inertia).plus(Mat3.pointMassInertia(p.mass, p.centre.minus(com)));
         }
         Mat3.SymmetricEigen eig = inertia.symmetricEigen();
-        return new MassProperties(mass, com, inertia, eig.values(), eig.rotation());
+        return new BodyMass(mass, com, inertia, eig.values(), eig.rotation());
     }
 
     /**
@@ -113,7 +113,7 @@ public record MassProperties(
      * @param geometries the blocks (primitives only)
      * @return the combination
      */
-    static MassProperties ofPrimitives(List<GeometrySpec> geometries) {
+    static BodyMass ofPrimitives(List<GeometrySpec> geometries) {
         List<Part> parts = geometries.stream()
                 .map(g -> Part.of(g.mass(), g.pose(), Vec3.ZERO,
                         Mat3.diagonal(primitiveInertia(g.shape(), g.mass()))))
