@@ -21,7 +21,9 @@ import picocli.CommandLine.Spec;
                 + " DIR: the data as CSV, PNG plots, report.md (graspsim's numbers beside the"
                 + " thesis's, pass or fail against the criteria) and results.csv (experiment,"
                 + "parameter,setting,value,unit,thesis_value,pass).",
-            "Experiments: step-response, arm-swing, speed, grasp-slip.",
+            "Experiments: step-response, arm-swing, speed, grasp-slip (measurements, 7.1-7.2);"
+                + " grasp-lift, stack, rotate-in-hand, through-hole (manipulations, 7.3: they run"
+                + " the scenario files scenarios/NAME.xml and scenarios/NAME-*.xml).",
             "Exit codes: 0 every criterion passes; 1 a criterion fails or could not be run"
                 + " (a world it needs does not exist yet); 2 bad input."})
 final class ExperimentCommand implements Callable<Integer> {
@@ -39,6 +41,10 @@ final class ExperimentCommand implements Callable<Integer> {
             description = "the directory of the world files (default: ${DEFAULT-VALUE})")
     private Path worlds;
 
+    @Option(names = "--scenarios", paramLabel = "DIR", defaultValue = "scenarios",
+            description = "the directory of the scenario files (default: ${DEFAULT-VALUE})")
+    private Path scenarios;
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
@@ -55,7 +61,8 @@ final class ExperimentCommand implements Callable<Integer> {
         }
         Path dir = out != null ? out : Path.of("experiments", name);
         PrintWriter o = spec.commandLine().getOut();
-        ExperimentRun run = new ExperimentRun(e, new ExperimentSettings(quick, dir, worlds), o);
+        ExperimentRun run = new ExperimentRun(e, new ExperimentSettings(quick, dir, worlds,
+                scenarios), o);
         e.run(run);
         Outcome outcome = run.finish();
         o.println(name + ": " + switch (outcome) {

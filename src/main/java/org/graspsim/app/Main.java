@@ -16,7 +16,8 @@ import picocli.CommandLine.Command;
         subcommands = {CheckCommand.class, RunCommand.class, GuiCommand.class,
             ScreenshotCommand.class, ReplayCommand.class, LogCommand.class,
             ImportMeshCommand.class, TeleopCommand.class, BenchCommand.class,
-            ExperimentCommand.class, PanelCommand.class, CommandLine.HelpCommand.class})
+            ExperimentCommand.class, ScenarioCommand.class, PanelCommand.class,
+            CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
     /** Exit code for success. */
     public static final int OK = 0;

@@ -67,6 +67,15 @@ public final class ExperimentRun {
     }
 
     /**
+     * The directory of the scenario files.
+     *
+     * @return e.g. {@code scenarios/} of the project
+     */
+    public Path scenarios() {
+        return settings.scenarios();
+    }
+
+    /**
      * Prints a progress line, prefixed with the experiment's name.
      *
      * @param format a {@link String#format} pattern

@@ -14,7 +14,15 @@ public final class Experiments {
      */
     public static List<Experiment> all() {
         return List.of(new StepResponseExperiment(), new ArmSwingExperiment(),
-                new SpeedExperiment(), new GraspSlipExperiment());
+                new SpeedExperiment(), new GraspSlipExperiment(),
+                ScenarioExperiment.named("grasp-lift", "Grasp and lift each of the four objects"
+                        + " and hold it (thesis 7.3.1, fig. 7.14)"),
+                ScenarioExperiment.named("stack", "Put the cube onto the small cylinder block"
+                        + " (thesis 7.3.2, fig. 7.15)"),
+                ScenarioExperiment.named("rotate-in-hand", "Turn an object in the hand (thesis"
+                        + " 7.3.3, figs. 7.16-7.17)"),
+                ScenarioExperiment.named("through-hole", "Move the cube through the hole of the"
+                        + " upright plate (thesis 7.3.4, fig. 7.18)"));
     }
 
     /**

@@ -1,0 +1,79 @@
+package org.graspsim.app;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import org.graspsim.core.InputException;
+import org.graspsim.experiment.ExperimentRun;
+import org.graspsim.experiment.ExperimentSettings;
+import org.graspsim.experiment.Outcome;
+import org.graspsim.experiment.ScenarioExperiment;
+import org.graspsim.scenario.ScenarioReader;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code graspsim scenario FILE}: one scripted manipulation, headless, with its report. */
+@Command(name = "scenario", mixinStandardHelpOptions = true,
+        description = {"Runs one scenario file (docs/scenario-format.md): its phases drive the"
+                + " joint targets of the robots in its world through the Robot interface, then"
+                + " its criteria (lifted, held, turned, restsOn, passedThrough) are measured."
+                + " Writes into DIR the timeline CSV, plots, report.md and results.csv.",
+            "On --robot mock the same targets drive a mock robot with the world's joints; the"
+                + " criteria are then not evaluated and the run passes when every scripted"
+                + " joint ends at its last target.",
+            "Exit codes: 0 the scenario passes; 1 it fails; 2 bad input (every problem of the"
+                + " file is listed with its line)."})
+final class ScenarioCommand implements Callable<Integer> {
+    @Parameters(index = "0", paramLabel = "FILE", description = "the scenario file")
+    private Path file;
+
+    @Option(names = "--quick", description = "use the phases' quick durations")
+    private boolean quick;
+
+    @Option(names = "--robot", paramLabel = "sim|mock", defaultValue = "sim",
+            description = "where to run (default: ${DEFAULT-VALUE})")
+    private String robot;
+
+    @Option(names = "--record", paramLabel = "LOG",
+            description = "record every step of the simulator into LOG (watch it with"
+                    + " 'graspsim replay LOG')")
+    private Path record;
+
+    @Option(names = "--out", paramLabel = "DIR",
+            description = "where to write (default: experiments/scenario-NAME)")
+    private Path out;
+
+    @Spec
+    private picocli.CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        ScenarioExperiment.Target target = switch (robot) {
+            case "sim" -> ScenarioExperiment.Target.SIMULATOR;
+            case "mock" -> ScenarioExperiment.Target.MOCK;
+            default -> throw new InputException("--robot " + robot + ": expected sim or mock");
+        };
+        if (record != null && target == ScenarioExperiment.Target.MOCK) {
+            throw new InputException("--record needs the simulator (--robot sim); the mock has"
+                    + " no bodies to record");
+        }
+        String name = ScenarioReader.read(file).name();
+        if (System.getProperty("java.awt.headless") == null) {
+            System.setProperty("java.awt.headless", "true");
+        }
+        Path dir = out != null ? out : Path.of("experiments", "scenario-" + name);
+        PrintWriter o = spec.commandLine().getOut();
+        ScenarioExperiment e = ScenarioExperiment.file(file, target, Optional.ofNullable(record));
+        Path parent = file.toAbsolutePath().getParent();
+        ExperimentRun run = new ExperimentRun(e, new ExperimentSettings(quick, dir, parent,
+                parent), o);
+        e.run(run);
+        Outcome outcome = run.finish();
+        o.println(name + ": " + (outcome == Outcome.PASSED ? "PASS" : "FAIL") + "; report in "
+                + dir.resolve("report.md") + (record != null ? "; log in " + record : ""));
+        return outcome == Outcome.PASSED ? Main.OK : Main.INTERNAL_ERROR;
+    }
+}

@@ -1,0 +1,66 @@
+package org.graspsim.scenario;
+
+import java.util.List;
+import java.util.Locale;
+import java.util.Objects;
+import java.util.Optional;
+import org.graspsim.core.SourceLocation;
+import org.graspsim.core.math.Pose;
+import org.graspsim.core.math.Vec3;
+
+/**
+ * The body is still in the hand: its centre of mass, seen in the frame of the holding body
+ * (e.g. the palm), moved at most {@code maxMove} between a mark and the end.
+ *
+ * @param body the held body
+ * @param by the holding body, e.g. "hand/palm"
+ * @param since the mark
+ * @param maxMove the largest allowed displacement, cm
+ * @param where the element
+ */
+public record Held(String body, String by, String since, double maxMove, SourceLocation where)
+        implements Expectation {
+    /** Checks the components. */
+    public Held {
+        Objects.requireNonNull(body, "body");
+        Objects.requireNonNull(by, "by");
+        Objects.requireNonNull(since, "since");
+        Objects.requireNonNull(where, "where");
+    }
+
+    @Override
+    public List<String> bodies() {
+        return List.of(body, by);
+    }
+
+    @Override
+    public Optional<String> mark() {
+        return Optional.of(since);
+    }
+
+    @Override
+    public String parameter() {
+        return body + " moved in the frame of " + by;
+    }
+
+    @Override
+    public String criterion() {
+        return String.format(Locale.ROOT, "<= %.2f cm since mark '%s'", maxMove, since);
+    }
+
+    @Override
+    public Evaluation begin() {
+        return (probe, marks, robot) -> {
+            Vec3 then = inFrame(marks.pose(since, by).orElseThrow(),
+                    marks.pose(since, body).orElseThrow());
+            Vec3 now = inFrame(probe.pose(by), probe.pose(body));
+            double moved = now.distance(then);
+            return CheckResult.of(parameter(), moved, "cm", criterion(), moved <= maxMove,
+                    "in " + by + "'s frame from " + then + " to " + now + " cm");
+        };
+    }
+
+    private static Vec3 inFrame(Pose frame, Pose body) {
+        return frame.inverse().transform(body.position());
+    }
+}

@@ -1,0 +1,42 @@
+package org.graspsim.scenario;
+
+import java.util.HashMap;
+import java.util.Map;
+import java.util.Optional;
+import org.graspsim.core.math.Pose;
+
+/**
+ * The bodies' poses at the scenario's marks; the mark {@link #START} is taken before the first
+ * step.
+ */
+public final class Marks {
+    /** The implicit mark at time 0. */
+    public static final String START = "start";
+
+    private final Map<String, Map<String, Pose>> poses = new HashMap<>();
+
+    /**
+     * Takes a mark: every body's pose now.
+     *
+     * @param name the mark
+     * @param probe the world
+     */
+    void take(String name, BodyProbe probe) {
+        Map<String, Pose> m = new HashMap<>();
+        for (String b : probe.bodies()) {
+            m.put(b, probe.pose(b));
+        }
+        poses.put(name, Map.copyOf(m));
+    }
+
+    /**
+     * A body's pose at a mark.
+     *
+     * @param mark the mark's name
+     * @param body the body
+     * @return its pose then (world frame, cm), empty if the mark was not reached
+     */
+    public Optional<Pose> pose(String mark, String body) {
+        return Optional.ofNullable(poses.getOrDefault(mark, Map.of()).get(body));
+    }
+}

@@ -1,0 +1,333 @@
+package org.graspsim.scenario;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import org.graspsim.core.InputFileException;
+import org.graspsim.core.Problem;
+import org.graspsim.core.SourceLocation;
+
+/**
+ * Reads a scenario file ({@code docs/scenario-format.md}). Every problem of the file is
+ * reported at once, each with its line, column and element and what would be valid. Joint and
+ * body names are checked against the world when the scenario starts ({@link ScenarioRunner}).
+ */
+public final class ScenarioReader {
+    private static final Map<String, Set<String>> ATTRIBUTES = Map.ofEntries(
+            Map.entry("scenario", Set.of("world")),
+            Map.entry("description", Set.of()),
+            Map.entry("robot", Set.of("root")),
+            Map.entry("settings", Set.of("timestep", "iterations")),
+            Map.entry("move", Set.of("duration", "quick")),
+            Map.entry("target", Set.of("joint", "angle")),
+            Map.entry("wait", Set.of("duration", "quick")),
+            Map.entry("mark", Set.of("name")),
+            Map.entry("expect", Set.of()),
+            Map.entry("lifted", Set.of("body", "min")),
+            Map.entry("held", Set.of("body", "by", "since", "maxMove")),
+            Map.entry("turned", Set.of("body", "relativeTo", "since", "min")),
+            Map.entry("restsOn", Set.of("body", "on", "maxSpeed")),
+            Map.entry("passedThrough", Set.of("body", "plate", "axis", "halfWidth")));
+    private static final List<String> PHASES = List.of("move", "wait", "mark");
+    private static final List<String> CHECKS = List.of("lifted", "held", "turned", "restsOn",
+            "passedThrough");
+
+    private final List<Problem> problems = new ArrayList<>();
+    private final Set<String> marks = new HashSet<>();
+
+    private ScenarioReader() {}
+
+    /**
+     * Reads a scenario file.
+     *
+     * @param file the file
+     * @return the scenario
+     * @throws InputFileException listing every problem of the file
+     */
+    public static Scenario read(Path file) {
+        XmlNode root = XmlNode.read(file);
+        return new ScenarioReader().scenario(file, root);
+    }
+
+    private Scenario scenario(Path file, XmlNode root) {
+        if (!root.name().equals("scenario")) {
+            throw new InputFileException(root.where(), "the root element is <" + root.name()
+                    + ">; a scenario file's root is <scenario>");
+        }
+        checkAttributes(root);
+        Path world = required(root, "world").map(w -> resolve(file, w))
+                .orElse(Path.of("?"));
+        String description = "";
+        List<String> robots = new ArrayList<>();
+        Optional<Double> timestep = Optional.empty();
+        Optional<Integer> iterations = Optional.empty();
+        List<Phase> phases = new ArrayList<>();
+        List<Expectation> expectations = new ArrayList<>();
+        boolean seenExpect = false;
+        marks.add(Marks.START);
+        for (XmlNode c : root.children()) {
+            checkAttributes(c);
+            switch (c.name()) {
+                case "description" -> description = c.text();
+                case "robot" -> required(c, "root").ifPresent(robots::add);
+                case "settings" -> {
+                    timestep = c.attribute("timestep").flatMap(v -> number(c, "timestep", v))
+                            .filter(v -> positive(c, "timestep", v, "s"));
+                    iterations = c.attribute("iterations").flatMap(v -> count(c, v));
+                }
+                case "move", "wait", "mark" -> {
+                    if (seenExpect) {
+                        problem(c.where(), "<" + c.name() + "> after <expect>: the phases come"
+                                + " before the criteria");
+                    }
+                    phase(c).ifPresent(phases::add);
+                }
+                case "expect" -> {
+                    if (seenExpect) {
+                        problem(c.where(), "a second <expect>: put every criterion in one");
+                    }
+                    seenExpect = true;
+                    for (XmlNode e : c.children()) {
+                        checkAttributes(e);
+                        expectation(e).ifPresent(expectations::add);
+                    }
+                }
+                default -> problem(c.where(), "unknown element <" + c.name() + "> in"
+                        + " <scenario>; valid: description, robot, settings, "
+                        + String.join(", ", PHASES) + ", expect");
+            }
+        }
+        if (robots.isEmpty()) {
+            problem(root.where(), "<scenario> names no robot: add <robot root=\"hand\"/> (and"
+                    + " <robot root=\"arm\"/> for the arm's joints)");
+        }
+        if (phases.isEmpty()) {
+            problem(root.where(), "<scenario> has no phase: add <move>, <wait> or <mark>");
+        }
+        if (!problems.isEmpty()) {
+            throw new InputFileException(problems);
+        }
+        return new Scenario(file, world, description, robots, timestep, iterations, phases,
+                expectations);
+    }
+
+    private static Path resolve(Path file, String world) {
+        Path dir = file.toAbsolutePath().getParent();
+        return dir == null ? Path.of(world) : dir.resolve(world).normalize();
+    }
+
+    private Optional<Phase> phase(XmlNode c) {
+        switch (c.name()) {
+            case "move" -> {
+                Optional<Double> d = duration(c, "duration");
+                double quick = duration(c, "quick").orElse(d.orElse(0.0));
+                List<TargetSetting> targets = new ArrayList<>();
+                Set<String> seen = new HashSet<>();
+                for (XmlNode t : c.children()) {
+                    checkAttributes(t);
+                    if (!t.name().equals("target")) {
+                        problem(t.where(), "unknown element <" + t.name() + "> in <move>;"
+                                + " valid: target");
+                        continue;
+                    }
+                    Optional<String> joint = required(t, "joint");
+                    Optional<Double> angle = required(t, "angle")
+                            .flatMap(v -> number(t, "angle", v));
+                    joint.filter(j -> !seen.add(j)).ifPresent(j -> problem(t.where(),
+                            "joint '" + j + "' has two targets in one <move>"));
+                    if (joint.isPresent() && angle.isPresent()) {
+                        targets.add(new TargetSetting(joint.get(), angle.get(), t.where()));
+                    }
+                }
+                if (c.children().isEmpty()) {
+                    problem(c.where(), "<move> has no <target joint=\"...\" angle=\"...\"/>");
+                }
+                return d.map(v -> new Phase.Move(targets, v, quick, c.where()));
+            }
+            case "wait" -> {
+                Optional<Double> d = duration(c, "duration");
+                double quick = duration(c, "quick").orElse(d.orElse(0.0));
+                noChildren(c);
+                return d.map(v -> new Phase.Wait(v, quick, c.where()));
+            }
+            default -> {
+                noChildren(c);
+                Optional<String> name = required(c, "name");
+                name.filter(n -> !marks.add(n)).ifPresent(n -> problem(c.where(),
+                        "mark '" + n + "' is taken twice ('" + Marks.START + "' is the implicit"
+                                + " mark at time 0)"));
+                return name.map(n -> new Phase.Mark(n, c.where()));
+            }
+        }
+    }
+
+    private Optional<Expectation> expectation(XmlNode e) {
+        noChildren(e);
+        SourceLocation w = e.where();
+        switch (e.name()) {
+            case "lifted" -> {
+                var body = required(e, "body");
+                var min = required(e, "min").flatMap(v -> number(e, "min", v));
+                return body.isPresent() && min.isPresent()
+                        ? Optional.of(new Lifted(body.get(), min.get(), w)) : Optional.empty();
+            }
+            case "held" -> {
+                var body = required(e, "body");
+                var by = required(e, "by");
+                var since = mark(e);
+                var max = required(e, "maxMove").flatMap(v -> number(e, "maxMove", v))
+                        .filter(v -> positive(e, "maxMove", v, "cm"));
+                return body.isPresent() && by.isPresent() && since.isPresent()
+                        && max.isPresent()
+                        ? Optional.of(new Held(body.get(), by.get(), since.get(), max.get(), w))
+                        : Optional.empty();
+            }
+            case "turned" -> {
+                var body = required(e, "body");
+                var rel = required(e, "relativeTo");
+                var since = mark(e);
+                var min = required(e, "min").flatMap(v -> number(e, "min", v));
+                return body.isPresent() && rel.isPresent() && since.isPresent()
+                        && min.isPresent()
+                        ? Optional.of(new Turned(body.get(), rel.get(), since.get(), min.get(),
+                                w))
+                        : Optional.empty();
+            }
+            case "restsOn" -> {
+                var body = required(e, "body");
+                var on = required(e, "on");
+                var speed = required(e, "maxSpeed").flatMap(v -> number(e, "maxSpeed", v))
+                        .filter(v -> positive(e, "maxSpeed", v, "cm/s"));
+                return body.isPresent() && on.isPresent() && speed.isPresent()
+                        ? Optional.of(new RestsOn(body.get(), on.get(), speed.get(), w))
+                        : Optional.empty();
+            }
+            case "passedThrough" -> {
+                var body = required(e, "body");
+                var plate = required(e, "plate");
+                var axis = required(e, "axis").flatMap(v -> axis(e, v));
+                var half = required(e, "halfWidth").flatMap(v -> number(e, "halfWidth", v))
+                        .filter(v -> positive(e, "halfWidth", v, "cm"));
+                return body.isPresent() && plate.isPresent() && axis.isPresent()
+                        && half.isPresent()
+                        ? Optional.of(new PassedThrough(body.get(), plate.get(), axis.get(),
+                                half.get(), w))
+                        : Optional.empty();
+            }
+            default -> {
+                problem(w, "unknown criterion <" + e.name() + "> in <expect>; valid: "
+                        + String.join(", ", CHECKS));
+                return Optional.empty();
+            }
+        }
+    }
+
+    private Optional<String> mark(XmlNode e) {
+        Optional<String> since = required(e, "since");
+        since.filter(s -> !marks.contains(s)).ifPresent(s -> problem(e.where(), "<" + e.name()
+                + "> refers to mark '" + s + "', which no <mark> before <expect> takes; marks: "
+                + marks.stream().sorted().toList()));
+        return since.filter(marks::contains);
+    }
+
+    private Optional<Integer> axis(XmlNode e, String v) {
+        int i = List.of("x", "y", "z").indexOf(v.trim());
+        if (i < 0) {
+            problem(e.where(), "<" + e.name() + "> axis=\"" + v + "\": expected x, y or z"
+                    + " (the plate's normal in its prototype frame)");
+            return Optional.empty();
+        }
+        return Optional.of(i);
+    }
+
+    private Optional<Double> duration(XmlNode e, String attribute) {
+        Optional<String> v = attribute.equals("duration") ? required(e, attribute)
+                : e.attribute(attribute);
+        return v.flatMap(s -> number(e, attribute, s)).filter(d -> {
+            if (d < 0 || d > 3600) {
+                problem(e.where(), "<" + e.name() + "> " + attribute + "=\"" + format(d)
+                        + "\": expected seconds in 0..3600");
+                return false;
+            }
+            return true;
+        });
+    }
+
+    private Optional<Double> number(XmlNode e, String attribute, String v) {
+        try {
+            double d = Double.parseDouble(v.trim());
+            if (Double.isFinite(d)) {
+                return Optional.of(d);
+            }
+        } catch (NumberFormatException x) {
+            // reported below
+        }
+        problem(e.where(), "<" + e.name() + "> " + attribute + "=\"" + v + "\": expected a"
+                + " finite number");
+        return Optional.empty();
+    }
+
+    private boolean positive(XmlNode e, String attribute, double v, String unit) {
+        if (v > 0) {
+            return true;
+        }
+        problem(e.where(), "<" + e.name() + "> " + attribute + "=\"" + format(v) + "\": expected"
+                + " a positive number of " + unit);
+        return false;
+    }
+
+    private Optional<Integer> count(XmlNode e, String v) {
+        try {
+            int n = Integer.parseInt(v.trim());
+            if (n >= 1 && n <= 10000) {
+                return Optional.of(n);
+            }
+        } catch (NumberFormatException x) {
+            // reported below
+        }
+        problem(e.where(), "<" + e.name() + "> iterations=\"" + v + "\": expected a whole number"
+                + " in 1..10000");
+        return Optional.empty();
+    }
+
+    private Optional<String> required(XmlNode e, String attribute) {
+        Optional<String> v = e.attribute(attribute).map(String::trim).filter(s -> !s.isEmpty());
+        if (v.isEmpty()) {
+            problem(e.where(), "<" + e.name() + "> needs the attribute " + attribute);
+        }
+        return v;
+    }
+
+    private void noChildren(XmlNode e) {
+        for (XmlNode c : e.children()) {
+            problem(c.where(), "<" + e.name() + "> takes no child elements, found <" + c.name()
+                    + ">");
+        }
+    }
+
+    private void checkAttributes(XmlNode e) {
+        Set<String> valid = ATTRIBUTES.get(e.name());
+        if (valid == null) {
+            return; // the element itself is reported where it is not expected
+        }
+        for (String a : e.attributes().keySet()) {
+            if (!valid.contains(a)) {
+                problem(e.where(), "<" + e.name() + "> has no attribute " + a + (valid.isEmpty()
+                        ? "" : "; valid: " + String.join(", ", valid.stream().sorted().toList())));
+            }
+        }
+    }
+
+    private void problem(SourceLocation where, String message) {
+        problems.add(new Problem(where, message));
+    }
+
+    private static String format(double v) {
+        return String.format(Locale.ROOT, "%s", v);
+    }
+}
