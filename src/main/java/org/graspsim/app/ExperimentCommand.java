@@ -55,21 +55,32 @@ final class ExperimentCommand implements Callable<Integer> {
             throw new InputException(worlds + ": no such directory of world files (see"
                     + " --worlds)");
         }
-        // plots are drawn offscreen; no display is needed or wanted
-        if (System.getProperty("java.awt.headless") == null) {
-            System.setProperty("java.awt.headless", "true");
-        }
         Path dir = out != null ? out : Path.of("experiments", name);
         PrintWriter o = spec.commandLine().getOut();
-        ExperimentRun run = new ExperimentRun(e, new ExperimentSettings(quick, dir, worlds,
-                scenarios), o);
-        e.run(run);
-        Outcome outcome = run.finish();
+        Outcome outcome = execute(e, new ExperimentSettings(quick, dir, worlds, scenarios), o);
         o.println(name + ": " + switch (outcome) {
             case PASSED -> "PASS";
             case FAILED -> "FAIL (a criterion is missed)";
             case INCOMPLETE -> "INCOMPLETE (a criterion could not be run)";
         } + "; report in " + dir.resolve("report.md"));
         return outcome == Outcome.PASSED ? Main.OK : Main.INTERNAL_ERROR;
+    }
+
+    /**
+     * Runs an experiment headless and writes its report.
+     *
+     * @param e the experiment
+     * @param settings how
+     * @param progress where the progress lines go
+     * @return the outcome over its criteria
+     */
+    static Outcome execute(Experiment e, ExperimentSettings settings, PrintWriter progress) {
+        // plots are drawn offscreen; no display is needed or wanted
+        if (System.getProperty("java.awt.headless") == null) {
+            System.setProperty("java.awt.headless", "true");
+        }
+        ExperimentRun run = new ExperimentRun(e, settings, progress);
+        e.run(run);
+        return run.finish();
     }
 }

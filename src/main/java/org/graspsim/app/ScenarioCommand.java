@@ -5,7 +5,6 @@ import java.nio.file.Path;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import org.graspsim.core.InputException;
-import org.graspsim.experiment.ExperimentRun;
 import org.graspsim.experiment.ExperimentSettings;
 import org.graspsim.experiment.Outcome;
 import org.graspsim.experiment.ScenarioExperiment;
@@ -61,17 +60,12 @@ final class ScenarioCommand implements Callable<Integer> {
                     + " no bodies to record");
         }
         String name = ScenarioReader.read(file).name();
-        if (System.getProperty("java.awt.headless") == null) {
-            System.setProperty("java.awt.headless", "true");
-        }
         Path dir = out != null ? out : Path.of("experiments", "scenario-" + name);
         PrintWriter o = spec.commandLine().getOut();
         ScenarioExperiment e = ScenarioExperiment.file(file, target, Optional.ofNullable(record));
         Path parent = file.toAbsolutePath().getParent();
-        ExperimentRun run = new ExperimentRun(e, new ExperimentSettings(quick, dir, parent,
+        Outcome outcome = ExperimentCommand.execute(e, new ExperimentSettings(quick, dir, parent,
                 parent), o);
-        e.run(run);
-        Outcome outcome = run.finish();
         o.println(name + ": " + (outcome == Outcome.PASSED ? "PASS" : "FAIL") + "; report in "
                 + dir.resolve("report.md") + (record != null ? "; log in " + record : ""));
         return outcome == Outcome.PASSED ? Main.OK : Main.INTERNAL_ERROR;
