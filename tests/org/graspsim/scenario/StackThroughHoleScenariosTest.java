@@ -15,8 +15,10 @@ import org.junit.jupiter.api.Test;
  * geometry of the objects says it must.
  */
 class StackThroughHoleScenariosTest {
+    private static final Path ROOT = Path.of(System.getProperty("graspsim.root", "."));
+
     private static ScenarioResult runQuick(String file) {
-        Scenario s = ScenarioReader.read(Path.of(file));
+        Scenario s = ScenarioReader.read(ROOT.resolve(file));
         assertEquals(0.002, s.stepLength(), 1e-12);
         assertEquals(80, s.solverIterations());
         try (ScenarioRig rig = ScenarioRig.simulated(s, Optional.empty(), 1)) {
