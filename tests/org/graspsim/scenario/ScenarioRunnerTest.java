@@ -141,6 +141,16 @@ class ScenarioRunnerTest {
     }
 
     @Test
+    void robotBodiesAreTheRootAndEverythingBelowIt() throws IOException {
+        Scenario s = scenario(BEND);
+        try (ScenarioRig rig = ScenarioRig.simulated(s, Optional.empty(), 1)) {
+            assertTrue(rig.robotBodies().containsAll(List.of("hand", "hand/ff/distal",
+                    "hand/lfmeta")), rig.robotBodies().toString());
+            assertFalse(rig.robotBodies().contains("crate"));
+        }
+    }
+
+    @Test
     void recordsTheRunForReplay() throws IOException {
         Scenario s = scenario(BEND);
         Path log = dir.resolve("run.log.xml");

@@ -33,7 +33,8 @@ final class SimulatedScenarioRig implements ScenarioRig {
         world.simulator().setIterations(scenario.solverIterations());
         for (String root : scenario.robotRoots()) {
             robots.add(SimulatedRobot.attach(world, root));
-            world.physics().bodies().keySet().stream().filter(b -> b.startsWith(root + "/"))
+            world.physics().bodies().keySet().stream()
+                    .filter(b -> b.equals(root) || b.startsWith(root + "/"))
                     .forEach(robotBodies::add);
         }
         this.probe = new WorldProbe(world.physics(), world.world().config().gravity());
