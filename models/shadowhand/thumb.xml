@@ -10,11 +10,25 @@
      distal, 32 mm, its frame turned -90 deg about the thumb's axis as in the URDF); the
      thumb tip is 27.5 mm beyond J1. DOC ranges: J4 0..70, J3 -12..12, J2 -40..40, J1 -15..90.
      PID gains as in hand.xml (Kp 50, Tn 0.2 s, integral clamp 0.05). Torque limits: J4 0.8, J3 0.5, J2 0.5, J1 0.3 N·m; speeds 229 deg/s (4 rad/s) except J2
-     115 deg/s (URDF). -->
+     115 deg/s (URDF).
+
+     BASE AND HUB SHAPES. The base (between THJ5 and THJ4) and the hub (between THJ3 and THJ2)
+     each sit between two hinges at one point. JBullet's iterative solver passes a load across
+     such a body only slowly when its inertia is small against the links beyond it, so the
+     hinge rows beyond it stay short and the thumb tips over without its joint angles changing
+     (with a 1.2 cm cube base and a 1.0 x 0.8 x 1.0 cm hub, THJ4's and THJ3's axes tilted by
+     0.05 and 0.04 deg against their parents and the thumb tip of the default world sagged
+     0.17 mm at 200 iterations, 0.58 mm at 80). The same masses spread over larger boxes
+     (inertia ~ mass x size^2) fix most of it: the base a 2.4 x 2.4 cm plate, 1.2 cm thick
+     like the old cube so that it stands no further out of the palm, lying in the palm plane
+     (mostly inside the palm, to which it is joined); the hub a 1.6 cm cube inside the 1.8 cm
+     section of the proximal and middle phalanges, which it joins. Thumb tip 0.07 mm at 200
+     iterations, 0.24 mm at 80 (ModelsTest.defaultWorldStandsStillFor10Seconds). -->
 <library>
   <prototype name="shadowhand-thumb">
+    <!-- the base: a plate in the palm plane (thumb frame x, y), see BASE AND HUB SHAPES -->
     <geometry type="box">
-      <size>1.2 1.2 1.2</size><mass>25</mass>
+      <size>2.4 2.4 1.2</size><mass>25</mass>
     </geometry>
     <friction>1.0</friction>
     <baseconnector type="hinge"/>
@@ -80,10 +94,11 @@
     </connector>
   </prototype>
 
-  <!-- Thumb hub (URDF "thhub", 5 g) between J3 and J2, which sit at the same point. -->
+  <!-- Thumb hub (URDF "thhub", 5 g) between J3 and J2, which sit at the same point; a 1.6 cm
+       cube (see BASE AND HUB SHAPES above). -->
   <prototype name="shadowhand-thhub">
     <geometry type="box">
-      <size>1.0 0.8 1.0</size><mass>20</mass>
+      <size>1.6 1.6 1.6</size><mass>20</mass>
     </geometry>
     <friction>1.0</friction>
     <baseconnector type="hinge"/>

@@ -350,7 +350,13 @@ class ModelsTest {
 
     @Test
     void defaultWorldStandsStillFor10Seconds() {
-        // load time is measured by `graspsim check` and the benchmark, not asserted here
+        // issue 5: with all targets held, no object or fingertip drifts more than 0.1 mm, and
+        // no joint more than 0.1 deg, over 10 simulated seconds, measured from t = 0 after
+        // every step (the world's own 1/500 s and 200 iterations). Every dynamic body is
+        // watched: fingertips at their tips, the other bodies at their centres of mass. Measured:
+        // 0.068 mm (the thumb tip; MF's 0.067), 0.014 deg (MFJ4), the largest in the first
+        // 0.06 s, while the integral terms take up the load. Load time is measured by
+        // `graspsim check` and the benchmark, not asserted here.
         SimulatedWorld w = SimulatedWorld.load(DEFAULT);
         Map<String, Vec3> start = new HashMap<>();
         for (PhysicsBody b : w.physics().bodies().values()) {
@@ -364,15 +370,13 @@ class ModelsTest {
         String worstBody = "";
         double worstTurn = 0;
         String worstJoint = "";
-        double thumbTip = 0;
-        while (w.simulator().time() < 10.0 - 1e-9) {
-            w.simulator().step(0.1);
+        int steps = (int) Math.round(10.0 / w.simulator().timestep());
+        for (int i = 0; i < steps; i++) {
+            w.simulator().singleStep();
             for (Map.Entry<String, Vec3> e : start.entrySet()) {
                 double d = watched(w.physics().body(e.getKey()).orElseThrow())
                         .distance(e.getValue()) * 10;
-                if (e.getKey().equals("hand/th/distal")) {
-                    thumbTip = Math.max(thumbTip, d);
-                } else if (d > worstMove) {
+                if (d > worstMove) {
                     worstMove = d;
                     worstBody = e.getKey();
                 }
@@ -386,15 +390,9 @@ class ModelsTest {
                 }
             }
         }
+        assertEquals(10.0, w.simulator().time(), 1e-9, "simulated time, s");
         assertTrue(worstTurn <= 0.1, worstJoint + " turned " + worstTurn + " deg");
         assertTrue(worstMove <= 0.1, worstBody + " moved " + worstMove + " mm");
-        // the thumb tip sags by about 0.18 mm in the first 0.2 s and then stays put. Its joint
-        // angles stay within 0.06 deg (the integral term holds them); the sag is JBullet's
-        // hinge error: THJ4's and THJ3's axes tilt by 0.13 and 0.09 deg against their parents
-        // (the orthogonal angular rows of the hinge, which the iterative solver leaves short
-        // across the light thumb hub). Controllers cannot take that up; it is held to 0.2 mm,
-        // not the issue's 0.1 mm (not met: see the issue 5 report)
-        assertTrue(thumbTip <= 0.2, "thumb tip moved " + thumbTip + " mm");
     }
 
     /** The point watched: the fingertip of a distal phalanx, else the centre of mass. */
@@ -451,7 +449,7 @@ class ModelsTest {
         int total = perFinger.values().stream().mapToInt(Integer::intValue).sum();
         assertTrue(total >= 20, "fingertip contacts: " + total + " " + perFinger);
         // no explosion: the hand settles under gravity and against the object by under 0.6 mm
-        // (the thumb tip's solver sag, see defaultWorldStandsStill), the objects on the table
+        // (the solver's hinge errors at 80 iterations, see thumb.xml), the objects on the table
         // by under 2 mm (the upright long cylinder rocks by 1.3 mm at 80 iterations)
         assertTrue(worstTip < 0.6, "hand moved " + worstTip + " mm");
         assertTrue(worstObject < 2, "an object moved " + worstObject + " mm");
