@@ -73,6 +73,29 @@ class WorldPoseTest {
     }
 
     @Test
+    void readsAnOptionalTargetBesideTheStartPosition() throws IOException {
+        Path f = write("<pose><joint name=\"a/J\" initial=\"20\" target=\"25.5\"/>"
+                + "<joint name=\"b/J\" initial=\"-30\"/></pose>");
+        WorldDescription d = WorldReader.read(f);
+        assertEquals(25.5, d.pose().get(0).target().orElseThrow(), 0);
+        assertTrue(d.pose().get(1).target().isEmpty(), "no target: the start position is held");
+        // the target does not move the joint at load
+        assertEquals(20, joint(WorldAssembler.assemble(d), "a/J").initial(), 0);
+    }
+
+    @Test
+    void rejectsATargetThatIsNotAFiniteNumber() throws IOException {
+        for (String bad : new String[] {"NaN", "INF", "ten"}) {
+            Path f = write("<pose><joint name=\"a/J\" initial=\"20\" target=\"" + bad
+                    + "\"/></pose>");
+            InputFileException e = assertThrows(InputFileException.class,
+                    () -> WorldReader.read(f));
+            assertTrue(e.getMessage().contains(".xml:13:") && e.getMessage().contains("target"),
+                    bad + ": " + e.getMessage());
+        }
+    }
+
+    @Test
     void reportsAnUnknownJointWithItsLineAndTheJointsNearIt() throws IOException {
         Path f = write("<pose>\n<joint name=\"b/K\" initial=\"5\"/></pose>");
         InputFileException e = assertThrows(InputFileException.class, () -> WorldLoader.load(f));

@@ -323,6 +323,77 @@ class DevicesTest {
         assertEquals(90, w.devices().sensor("link/angle").orElseThrow().value(), 1.0);
     }
 
+    /** The servo link of the test above, started at 30° by the world's {@code <pose>}. */
+    private SimulatedWorld posedLink(String poseJoint, String devices) throws IOException {
+        return load("""
+                <world>
+                  <config><gravity>0 0 0</gravity></config>
+                  <prototype name="base" static="true">
+                    <geometry type="box"><size>2 2 2</size></geometry>
+                    <connector type="hinge" name="c0"><position>1 0 0</position><limit>-90 90</limit></connector>
+                  </prototype>
+                  <prototype name="link">
+                    <geometry type="box"><size>10 1 1</size><mass>50</mass><position>5 0 0</position></geometry>
+                    <baseconnector type="hinge"/>
+                    %s
+                  </prototype>
+                  <instance name="base" prototype="base"/>
+                  <instance name="link" prototype="link"><connectTo>base</connectTo></instance>
+                  <pose>
+                  %s
+                  </pose>
+                </world>
+                """.formatted(devices, poseJoint));
+    }
+
+    private static final String LINK_SERVO = """
+            <sensor type="jointangle" name="angle" connector="base"/>
+            <actuator type="dynamicmotor" name="motor" connector="base"><maxtorque>0.5</maxtorque></actuator>
+            <controller type="pid" name="pid" sensor="angle" actuator="motor"><kp>10</kp></controller>
+            """;
+
+    @Test
+    void aPoseTargetIsHeldFromLoadWhileTheJointStartsAtItsInitialPosition() throws IOException {
+        SimulatedWorld w = posedLink("<joint name=\"link\" initial=\"30\" target=\"45\"/>",
+                LINK_SERVO);
+        assertEquals(30, w.devices().sensor("link/angle").orElseThrow().value(), 1e-4,
+                "the joint starts at its initial position");
+        assertEquals(45, w.devices().controllers().get("link/pid").controller().setpoint(), 0,
+                "the controller holds the pose's target");
+        w.simulator().step(1.0);
+        assertEquals(45, w.devices().sensor("link/angle").orElseThrow().value(), 0.05);
+        // without a target the initial position is held
+        SimulatedWorld held = posedLink("<joint name=\"link\" initial=\"30\"/>", LINK_SERVO);
+        assertEquals(30, held.devices().controllers().get("link/pid").controller().setpoint(),
+                1e-4);
+    }
+
+    @Test
+    void aPoseTargetOutsideTheLimitsOrOnAnUndrivenJointIsAnError() throws IOException {
+        InputFileException out = assertThrows(InputFileException.class, () -> posedLink(
+                "<joint name=\"link\" initial=\"30\" target=\"95\"/>", LINK_SERVO));
+        assertTrue(out.getMessage().contains("target=\"95.0\" of joint 'link' is outside its"
+                + " limits -90.0..90.0"), out.getMessage());
+        assertTrue(out.getMessage().contains(".xml:18:3: "), "the pose entry's line: "
+                + out.getMessage());
+        InputFileException undriven = assertThrows(InputFileException.class, () -> posedLink(
+                "<joint name=\"link\" initial=\"30\" target=\"40\"/>", ""));
+        assertTrue(undriven.getMessage().contains("target=\"40.0\" of joint 'link': nothing"
+                + " holds it"), undriven.getMessage());
+    }
+
+    @Test
+    void aKinematicJointMovesToItsPoseTarget() throws IOException {
+        SimulatedWorld w = posedLink("<joint name=\"link\" initial=\"10\" target=\"20\"/>", """
+                <actuator type="kinematicmotor" name="motor" connector="base">
+                  <maxvelocity>90</maxvelocity><maxacceleration>900</maxacceleration></actuator>
+                """);
+        PhysicsJoint j = w.physics().joint("link").orElseThrow();
+        assertEquals(10, Math.toDegrees(j.angle()), 1e-4);
+        w.simulator().step(1.0);
+        assertEquals(20, Math.toDegrees(j.angle()), 1e-6, "the profile stops on the target");
+    }
+
     // ---- couplings -------------------------------------------------------------------------------
 
     /** base → l2 (joint J2) → l1 (joint J1), each 4 cm along +x, both with PID servos. */
@@ -386,6 +457,33 @@ class DevicesTest {
         assertTrue(j1.value() > j2.value() - 1, "J1 follows up to J2: " + j1.value());
         assertEquals(j1.value() + j2.value(), w.devices().sensor("f/J0").orElseThrow().value(),
                 1e-9);
+    }
+
+    @Test
+    void poseTargetsOfTheTwoCoupledJointsAddUpToTheCouplingsTarget() throws IOException {
+        String coupling = "<coupling type=\"sum\" name=\"J0\" first=\"J1\" second=\"J2\"/>";
+        SimulatedWorld w = finger(coupling, """
+                <pose>
+                  <joint name="f/J2" initial="10" target="40"/>
+                  <joint name="f/J1" initial="10" target="30"/>
+                </pose>
+                """);
+        SumCoupling j0 = (SumCoupling) w.devices().couplings().get("f/J0");
+        assertEquals(20, j0.value(), 1e-4, "J1 + J2 at load");
+        assertEquals(70, j0.target(), 1e-9, "J0's target: 30 + 40");
+        // J0 is split evenly, as any J0 target is
+        assertEquals(35, w.devices().controllers().get("f/J1pid").controller().setpoint(), 1e-9);
+        assertEquals(35, w.devices().controllers().get("f/J2pid").controller().setpoint(), 1e-9);
+        w.simulator().step(1.5);
+        assertEquals(70, j0.value(), 0.2);
+        // one joint with a target: the other counts with its start position
+        SimulatedWorld one = finger(coupling, """
+                <pose>
+                  <joint name="f/J2" initial="10" target="50"/>
+                  <joint name="f/J1" initial="10"/>
+                </pose>
+                """);
+        assertEquals(60, ((SumCoupling) one.devices().couplings().get("f/J0")).target(), 1e-4);
     }
 
     @Test

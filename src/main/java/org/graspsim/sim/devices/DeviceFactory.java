@@ -28,6 +28,7 @@ import org.graspsim.sensor.Taxel;
 import org.graspsim.world.AssembledWorld;
 import org.graspsim.world.DevicePlan;
 import org.graspsim.world.DeviceSpec;
+import org.graspsim.world.InitialPosition;
 import org.graspsim.world.Limit;
 
 /** Makes the live devices of a world from its device declarations, reporting all errors at once. */
@@ -56,6 +57,9 @@ final class DeviceFactory {
                     make(d);
                 }
             }
+        }
+        if (problems.isEmpty()) {
+            poseTargets();
         }
         if (!problems.isEmpty()) {
             throw new InputFileException(problems);
@@ -348,6 +352,69 @@ final class DeviceFactory {
                 controllerOf(second), jc, initial);
         couplings.put(d.name(), c);
         sensors.put(d.name(), c);
+    }
+
+    // ---- the world's <pose> targets -----------------------------------------------------------
+
+    /**
+     * Applies the targets of the world's {@code <pose>}: the set point of the controller that
+     * drives the joint, a kinematic motor's target, or, for the joints of a sum coupling, the
+     * coupling's target as the sum of both joints' targets (a joint without one counts with its
+     * position at load).
+     */
+    private void poseTargets() {
+        Map<PhysicsJoint, InitialPosition> targets = new LinkedHashMap<>();
+        for (InitialPosition p : world.description().pose()) {
+            if (p.target().isEmpty()) {
+                continue;
+            }
+            PhysicsJoint j = physics.joint(p.joint()).orElse(null);
+            if (j == null) {
+                continue; // the assembler reported it
+            }
+            double t = p.target().getAsDouble();
+            Optional<Limit> l = j.plan().limit();
+            if (l.isPresent() && (t < l.get().lower() || t > l.get().upper())) {
+                problems.add(new Problem(p.where(), "target=\"" + t + "\" of joint '"
+                        + p.joint() + "' is outside its limits " + l.get().lower() + ".."
+                        + l.get().upper()));
+                continue;
+            }
+            targets.put(j, p);
+        }
+        for (Coupling c : couplings.values()) {
+            if (c instanceof SumCoupling s) {
+                InitialPosition first = targets.remove(s.first());
+                InitialPosition second = targets.remove(s.second());
+                if (first != null || second != null) {
+                    s.setTarget(targetOr(first, s.first()) + targetOr(second, s.second()));
+                }
+            }
+        }
+        targets.forEach((j, p) -> {
+            double t = p.target().getAsDouble();
+            ControllerBinding c = controllerOf(j);
+            Actuator a = actuators.values().stream().filter(x -> x.joint() == j).findFirst()
+                    .orElse(null);
+            if (c != null) {
+                c.controller().setSetpoint(t);
+            } else if (a instanceof KinematicMotor k) {
+                k.setCommand(t);
+            } else {
+                problems.add(new Problem(p.where(), "target=\"" + t + "\" of joint '"
+                        + p.joint() + "': nothing holds it (no controller drives the joint's"
+                        + " motor and it has no kinematic motor)"));
+            }
+        });
+    }
+
+    /** A pose entry's target, or the joint's position at load (degrees or cm). */
+    private static double targetOr(InitialPosition p, PhysicsJoint j) {
+        if (p != null) {
+            return p.target().getAsDouble();
+        }
+        return j.type() == org.graspsim.world.JointType.HINGE ? Math.toDegrees(j.angle())
+                : j.position();
     }
 
     private static Limit limitOf(PhysicsJoint j) {

@@ -68,6 +68,16 @@ public final class SumCoupling implements Coupling, LiveSensor {
         }
     }
 
+    /** The first joint (J1), the one kept at or below the second. */
+    PhysicsJoint first() {
+        return first;
+    }
+
+    /** The second joint (J2). */
+    PhysicsJoint second() {
+        return second;
+    }
+
     /**
      * The target of the sum.
      *

@@ -13,6 +13,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.OptionalDouble;
 import java.util.Set;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.SourceLocation;
@@ -107,17 +108,21 @@ public final class WorldReader {
     private void pose(XmlElement p, Map<String, InitialPosition> pose) {
         for (XmlElement j : p.children("joint")) {
             Optional<String> name = j.attribute("name").map(String::strip);
-            Optional<Double> value = j.attribute("initial").map(String::strip).flatMap(v -> {
-                try {
-                    return Optional.of(Double.parseDouble(v)).filter(Double::isFinite);
-                } catch (NumberFormatException e) {
-                    return Optional.empty();
-                }
-            });
+            Optional<Double> value = j.attribute("initial").flatMap(WorldReader::finite);
+            Optional<String> targetText = j.attribute("target");
+            Optional<Double> target = targetText.flatMap(WorldReader::finite);
             if (name.isEmpty() || name.get().isEmpty() || value.isEmpty()) {
                 if (!j.schemaInvalid()) {
                     values.error(j.where(), "<joint> in <pose> needs name=\"full/joint/name\""
                             + " and a finite initial=\"degrees or cm\"");
+                }
+                continue;
+            }
+            if (targetText.isPresent() && target.isEmpty()) {
+                if (!j.schemaInvalid()) {
+                    values.error(j.attributeWhere("target"), "target=\"" + targetText.get()
+                            + "\" of joint '" + name.get() + "' must be a finite number"
+                            + " (degrees or cm)");
                 }
                 continue;
             }
@@ -127,7 +132,16 @@ public final class WorldReader {
                         + " posed at " + first.where() + "; give each joint once");
                 continue;
             }
-            pose.put(name.get(), new InitialPosition(name.get(), value.get(), j.where()));
+            pose.put(name.get(), new InitialPosition(name.get(), value.get(),
+                    target.map(OptionalDouble::of).orElse(OptionalDouble.empty()), j.where()));
+        }
+    }
+
+    private static Optional<Double> finite(String text) {
+        try {
+            return Optional.of(Double.parseDouble(text.strip())).filter(Double::isFinite);
+        } catch (NumberFormatException e) {
+            return Optional.empty();
         }
     }
 
