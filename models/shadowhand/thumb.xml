@@ -22,8 +22,15 @@
      (inertia ~ mass x size^2) fix most of it: the base a 2.4 x 2.4 cm plate, 1.2 cm thick
      like the old cube so that it stands no further out of the palm, lying in the palm plane
      (mostly inside the palm, to which it is joined); the hub a 1.6 cm cube inside the 1.8 cm
-     section of the proximal and middle phalanges, which it joins. Thumb tip 0.07 mm at 200
-     iterations, 0.24 mm at 80 (ModelsTest.defaultWorldStandsStillFor10Seconds). -->
+     section of the proximal and middle phalanges, which it joins. Thumb tip 0.08 mm at 200
+     iterations (0.04 mm once the integral terms have taken the load), 0.27 mm at 80
+     (ModelsTest.defaultWorldStandsStillFor10Seconds).
+
+     PROXIMAL SHAPE. The proximal box starts 1.5 cm beyond THJ4 (it spanned 0.3..3.4 cm): THJ4
+     lies 2.5 mm behind the palm's face and 8 mm beside its edge, so the first centimetre of a
+     1.8 cm box turned about the thumb's axis (THJ5) dug into the palm as soon as the thumb
+     swung across it, and the thumb could not oppose the fingers (started at THJ5 50, THJ4 64,
+     the palm pushed it back to THJ4 39 with 170 N). The base plate covers most of the gap. -->
 <library>
   <prototype name="shadowhand-thumb">
     <!-- the base: a plate in the palm plane (thumb frame x, y), see BASE AND HUB SHAPES -->
@@ -80,11 +87,12 @@
     </controller>
   </prototype>
 
-  <!-- Thumb proximal phalanx (URDF "thproximal", 40 g), 38 mm from J4 to J3. -->
+  <!-- Thumb proximal phalanx (URDF "thproximal", 40 g), 38 mm from J4 to J3; its box from
+       1.5 cm to 3.4 cm (see PROXIMAL SHAPE above). -->
   <prototype name="shadowhand-thproximal">
     <geometry type="box">
-      <size>1.8 3.1 1.8</size><mass>40</mass>
-      <position>0 1.85 0</position>
+      <size>1.8 1.9 1.8</size><mass>40</mass>
+      <position>0 2.45 0</position>
     </geometry>
     <friction>1.0</friction>
     <baseconnector type="hinge"/>

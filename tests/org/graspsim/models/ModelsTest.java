@@ -354,8 +354,9 @@ class ModelsTest {
         // no joint more than 0.1 deg, over 10 simulated seconds, measured from t = 0 after
         // every step (the world's own 1/500 s and 200 iterations). Every dynamic body is
         // watched: fingertips at their tips, the other bodies at their centres of mass. Measured:
-        // 0.068 mm (the thumb tip; MF's 0.067), 0.014 deg (MFJ4), the largest in the first
-        // 0.06 s, while the integral terms take up the load. Load time is measured by
+        // 0.083 mm (the thumb tip; MF's 0.068), 0.015 deg (THJ1), the largest at 0.05 s,
+        // before the integral terms take up the load (the thumb tip then rests 0.042 mm
+        // off: the solver's hinge error, see thumb.xml). Load time is measured by
         // `graspsim check` and the benchmark, not asserted here.
         SimulatedWorld w = SimulatedWorld.load(DEFAULT);
         Map<String, Vec3> start = new HashMap<>();
