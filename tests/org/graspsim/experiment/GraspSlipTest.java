@@ -11,6 +11,11 @@ import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Set;
+import java.util.TreeSet;
+import org.graspsim.core.math.Vec3;
+import org.graspsim.physics.Contact;
+import org.graspsim.sim.devices.SimulatedWorld;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -34,9 +39,55 @@ class GraspSlipTest {
         assertEquals(1, rows.size(), "no arm in the fixture, so no arm-moving rows: " + rows);
         String md = Files.readString(dir.resolve("report.md"));
         assertTrue(md.contains("no arm joint `arm/S2`"), md);
+        // the stand-in's object rests on a shelf, away from the hand: it counts as not held
+        assertTrue(md.contains("Fell out of the hand (no contact with it at the end), arm still:"
+                + " 500 steps/s, 80 iterations."), md);
         assertTrue(md.contains("fig. 7.8") && md.contains("fig. 7.9"), md);
         assertPng(dir.resolve("slide-vs-timestep.png"));
         assertPng(dir.resolve("slide-vs-iterations.png"));
+    }
+
+    @Test
+    void theRealGraspHoldsItsBlockAtTheThesisSettingsWithTheArmStillAndMoving()
+            throws IOException {
+        // worlds/grasp-fig7.7.xml, quick form: 2 s arm still, 2 s with S2 swinging to -10 deg
+        // at 1 s, both at 1/500 s and 80 iterations. Measured: 0.30 cm still, 0.31 cm moving
+        // (the full 6 s: 0.31 and 0.54 cm); criterion < 1 cm arm still
+        ExperimentRun run = new ExperimentRun(new GraspSlipExperiment(),
+                new ExperimentSettings(true, dir, ResultsFiles.WORLDS),
+                new PrintWriter(new StringWriter()));
+        new GraspSlipExperiment().run(run);
+        assertEquals(Outcome.PASSED, run.finish());
+        List<ResultsFiles.Row> rows = ResultsFiles.results(dir);
+        ResultsFiles.Row still = row(rows, "slide_arm_still", "500 steps/s, 80 iterations");
+        assertEquals("pass", still.pass());
+        assertTrue(still.number() < GraspSlipExperiment.HELD, "arm still: " + still);
+        ResultsFiles.Row moving = row(rows, "slide_arm_moving", "500 steps/s, 80 iterations");
+        assertTrue(moving.number() < GraspSlipExperiment.HELD, "arm moving: " + moving);
+        String md = Files.readString(dir.resolve("report.md"));
+        assertTrue(md.contains("arm still: none; arm moving: none."), "held in both: " + md);
+    }
+
+    @Test
+    void theGraspOfFig77IsAFourFingerPrecisionGraspFromTheFirstStep() {
+        SimulatedWorld w = SimulatedWorld.load(ResultsFiles.WORLDS.resolve(
+                GraspSlipExperiment.WORLD));
+        w.simulator().step(0.02);
+        Set<String> touching = new TreeSet<>();
+        for (Contact c : w.physics().contacts()) {
+            if (c.bodyA().equals(GraspSlip.OBJECT) || c.bodyB().equals(GraspSlip.OBJECT)) {
+                touching.add(c.bodyA().equals(GraspSlip.OBJECT) ? c.bodyB() : c.bodyA());
+            }
+        }
+        // the thumb and three fingers touch it with their fingertips, and nothing else does
+        assertEquals(Set.of("hand/th/distal", "hand/ff/distal", "hand/mf/distal",
+                "hand/rf/distal"), touching);
+        assertTrue(GraspSlip.hasArm(w), "the arm is there for the arm-moving series");
+        // the palm faces down: gravity runs along the held faces (the hand's z, out of the
+        // palm), not into them
+        Vec3 out = w.physics().body("hand").orElseThrow().prototypePose()
+                .transformVector(Vec3.Z);
+        assertTrue(out.dot(new Vec3(0, -1, 0)) > 0.999, "palm normal " + out);
     }
 
     @Test

@@ -31,8 +31,9 @@ final class GraspSlip {
      *
      * @param slide the distance the object's centre of mass moved in the palm's frame, cm
      * @param down the part of it along gravity at the start (positive: down), cm
+     * @param held whether the object still touches the hand at the end (false: it fell out)
      */
-    record Slide(double slide, double down) {}
+    record Slide(double slide, double down, boolean held) {}
 
     /**
      * Whether a world has the arm joint the moving series needs.
@@ -77,7 +78,15 @@ final class GraspSlip {
         }
         arm.ifPresent(SimulatedRobot::close);
         Vec3 moved = inPalm(palm, object).minus(start);
-        return new Slide(moved.length(), moved.dot(downInPalm));
+        return new Slide(moved.length(), moved.dot(downInPalm), touchesHand(w));
+    }
+
+    /** Whether a contact of the last step joins the object and a body of the hand. */
+    private static boolean touchesHand(SimulatedWorld w) {
+        String hand = PALM.substring(0, PALM.indexOf('/') + 1);
+        return w.physics().contacts().stream().anyMatch(c -> c.bodyA().equals(OBJECT)
+                && c.bodyB().startsWith(hand) || c.bodyB().equals(OBJECT)
+                && c.bodyA().startsWith(hand));
     }
 
     private static Vec3 inPalm(PhysicsBody palm, PhysicsBody object) {

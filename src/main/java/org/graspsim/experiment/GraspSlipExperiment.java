@@ -65,12 +65,21 @@ public final class GraspSlipExperiment implements Experiment {
             run.note("The world has no arm joint `arm/S2`: the arm-moving series is not run.");
         }
         List<double[]> rows = new ArrayList<>();
+        List<String> fellStill = new ArrayList<>();
+        List<String> fellMoving = new ArrayList<>();
         for (SimSettings s : sweep(run.quick())) {
             GraspSlip.Slide still = GraspSlip.run(world, s, seconds, false);
             GraspSlip.Slide moving = arm ? GraspSlip.run(world, s, seconds, true)
-                    : new GraspSlip.Slide(Double.NaN, Double.NaN);
-            run.progress("%s: slide %.3f cm arm still, %.3f cm arm moving", s, still.slide(),
-                    moving.slide());
+                    : new GraspSlip.Slide(Double.NaN, Double.NaN, true);
+            run.progress("%s: slide %.3f cm arm still%s, %.3f cm arm moving%s", s,
+                    still.slide(), still.held() ? "" : " (fell out)", moving.slide(),
+                    moving.held() ? "" : " (fell out)");
+            if (!still.held()) {
+                fellStill.add(s.toString());
+            }
+            if (!moving.held()) {
+                fellMoving.add(s.toString());
+            }
             if (s.equals(SimSettings.THESIS)) {
                 run.check("slide_arm_still", s.toString(), still.slide(), "cm", Double.NaN,
                         criterion, still.slide() < HELD);
@@ -82,10 +91,19 @@ public final class GraspSlipExperiment implements Experiment {
                         Double.NaN);
             }
             rows.add(new double[] {s.stepsPerSecond(), s.iterations(), still.slide(),
-                still.down(), moving.slide(), moving.down()});
+                still.down(), still.held() ? 1 : 0, moving.slide(), moving.down(),
+                arm ? (moving.held() ? 1 : 0) : Double.NaN});
         }
+        run.note("Fell out of the hand (no contact with it at the end), arm still: "
+                + (fellStill.isEmpty() ? "none" : String.join("; ", fellStill))
+                + (arm ? "; arm moving: " + (fellMoving.isEmpty() ? "none"
+                        : String.join("; ", fellMoving)) : "") + ". The thesis (7.1.3): below"
+                + " 200 steps/s the object fell out; the slide shrinks up to 500 steps/s and"
+                + " hardly changes beyond, stays larger for longer with the arm moving; more"
+                + " iterations do not help (with the arm moving they made it worse).");
         run.data("slide.csv", List.of("steps_per_second", "iterations", "slide_still_cm",
-                "down_still_cm", "slide_moving_cm", "down_moving_cm"), rows);
+                "down_still_cm", "held_still", "slide_moving_cm", "down_moving_cm",
+                "held_moving"), rows);
         plots(run, rows);
     }
 
@@ -95,7 +113,7 @@ public final class GraspSlipExperiment implements Experiment {
                     : r[0] == 500).toList();
             double[] x = sel.stream().mapToDouble(r -> byTimestep ? r[0] : r[1]).toArray();
             double[] still = sel.stream().mapToDouble(r -> r[2]).toArray();
-            double[] moving = sel.stream().mapToDouble(r -> r[4]).toArray();
+            double[] moving = sel.stream().mapToDouble(r -> r[5]).toArray();
             String name = byTimestep ? "timestep" : "iterations";
             run.plot("slide-vs-" + name + ".png", new Plot("Slide of the grasped object",
                     byTimestep ? "steps per second, 1/s (80 iterations)"
