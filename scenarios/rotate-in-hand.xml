@@ -10,13 +10,19 @@
      below are in the palm frame: +x to the thumb, +y along the fingers, +z out of the palm.
 
      Measured with these settings (1/500 s, 80 iterations): after the grasp the cube is pinched
-     between MF's fingertip (on its front face) and the thumb's (on its rear face); FF's J3 lifts its +x edge and turns it by about 10 deg; RF's J3 lifts its -x side
-     and rolls it about the pinch axis (nearly the palm's y axis) to 65 deg, raising it 2 cm
-     off the fingers. It ends held by FF's middle phalanx, MF's and the thumb's fingertips and
-     RF's proximal and middle phalanges, settles to 64 deg within a second and stays there
-     (0.5 deg and 0.03 cm of drift over the last 4 s). Its centre moves about 2 cm in the palm frame, almost all of it
-     the lift; a dropped cube falls 80 cm. Neighbouring choices (FF J3 20..40, RF J3 35..50 deg)
-     end between 40 and 79 deg, within 2.2 cm. -->
+     between MF's fingertip (on its front face) and the thumb's (on its rear face); FF's J3
+     lifts its +x edge and turns it by about 11 deg; RF's J3 lifts its -x side and rolls it
+     about the pinch axis (nearly the palm's y axis) to 60 deg, raising it 2.2 cm off the
+     fingers. It ends held by FF's middle phalanx, MF's and the thumb's fingertips and RF's
+     proximal and middle phalanges, settles to 68 deg within a second and stays there (0.6 deg
+     and 0.03 cm of drift over the last 4 s). Its centre moves 2.3 cm in the palm frame, almost
+     all of it the lift; a dropped cube falls 80 cm. The quick run: 67 deg, 2.3 cm.
+     Neighbouring choices end between 49 and 89 deg, within 2.5 cm: FF J3 20..40 (73..49 deg),
+     RF J3 30..50 (56..89 deg), also at 40 and 120 iterations and in the quick run (FF J3 25..35
+     and RF J3 35..45: 59..89 deg). The result depends most on the thumb's J4 target (where
+     its tip holds the cube's rear face): 44..48 deg end at 62..75 deg, 50 at 54 deg, and 52
+     (this scenario's value before the thumb's proximal box was shortened to clear the palm)
+     at only 32 deg. -->
 <scenario world="../worlds/rotate-in-hand.xml">
   <description>Turn the 4 cm cube in the palm-up hand (thesis 7.3.3): MF and the thumb grasp it,
     FF lifts one side so that it turns a little, RF lifts the other side so that it rolls
@@ -31,7 +37,7 @@
        face (THJ4 lower swings the thumb tip towards the fingers) -->
   <move duration="0.5">
     <target joint="MFJ0" angle="135"/>
-    <target joint="THJ4" angle="52"/>
+    <target joint="THJ4" angle="46"/>
   </move>
   <wait duration="0.2"/>
   <mark name="grasped"/>

@@ -29,15 +29,16 @@ class RotateInHandScenarioTest {
         CheckResult held = r.checks().get(1);
         assertEquals(Status.PASS, turned.status());
         assertEquals(Status.PASS, held.status());
-        // rolled about the MF-thumb pinch axis: about 64 deg at 1/500 s and 80 iterations
+        // rolled about the MF-thumb pinch axis: about 67 deg at 1/500 s and 80 iterations
+        // (neighbouring pushes and solver settings: 49..89 deg)
         assertTrue(turned.value() >= 40 && turned.value() <= 90,
-                () -> "turned " + turned.value() + " deg, expected about 64");
+                () -> "turned " + turned.value() + " deg, expected about 67");
         // the palm faces up (+y), so the cube's height is its distance from the palm: RF lifts
         // it about 2 cm off the fingers (thesis: "weiter von der Hand entfernt")
         double[] y = r.timeline().column("cube_y_cm");
         double rise = y[y.length - 1] - y[0];
         assertTrue(rise >= 1 && held.value() <= 3,
                 () -> "the cube rose " + rise + " cm and moved " + held.value()
-                        + " cm in the palm frame; expected about 2 and 2");
+                        + " cm in the palm frame; expected about 2.2 and 2.3");
     }
 }
