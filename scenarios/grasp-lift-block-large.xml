@@ -18,8 +18,8 @@
     lift it 10 cm and hold it 10 s. Pass: its centre of mass ends at least 5 cm higher than on
     the table (its bottom at least 5 cm above the table), and it moved at most 1.5 cm in the
     palm's frame during the hold: a third of the block's width, still between thumb and fist;
-    creeping that fast it would drop within a minute. Measured: about 9.4 cm and 0.06 cm
-    (quick: 9.4 cm and 0.02 cm).</description>
+    creeping that fast it would drop within a minute. Measured: about 9.4 cm and 0.23 cm
+    (quick: 9.5 cm and 0.07 cm).</description>
   <robot root="hand"/>
   <robot root="arm"/>
   <settings timestep="0.002" iterations="80"/>

@@ -2,13 +2,13 @@
 <!-- Thesis 7.3.1: grasp the small block of four cylinders (4.8 x 4.8 x 5 cm, 20 g), lift it
      and hold it 10 s. World worlds/grasp-lift.xml.
 
-     THE GRASP: the lateral pinch of grasp-lift-cube.xml, against a fist of the middle and ring
-     fingers (J3 90, J0 180) instead of the first and middle: the block is 0.8 cm wider than the
-     cube, and against the first finger's side the thumb would have to reach 9 cm across the
-     palm, where it only touches the flank of the block's corner cylinder and pushes the block
-     out towards the fingertips (tried: dropped during the lift). One finger further from the
-     thumb, the thumb's pad presses the middle of the block's face. The first finger stays
-     straight, 0.4 cm over the block's top.
+     THE GRASP: the lateral pinch of grasp-lift-cube.xml: the thumb presses the block against
+     the side of a downward fist of the middle and ring fingers (J3 90, J0 180); the first
+     finger stays straight, 0.4 cm over the block's top. Against a fist of the first and middle
+     fingers (tried first) the thumb has to reach 9 cm across the palm for this block, where it
+     only touches the flank of the block's corner cylinder and pushes the block out towards the
+     fingertips: it dropped during the lift. One finger further from the thumb, the thumb's pad
+     presses the middle of the block's face.
 
      Arm poses: the hand horizontal, palm down, H1 22 cm out from the base's axis; heights of H1
      in the comments. At the grasp height the hand's forearm (6.75 cm radius) passes 0.55 cm
@@ -19,8 +19,8 @@
     lift it 10 cm and hold it 10 s. Pass: its centre of mass ends at least 5 cm higher than on
     the table (its bottom at least 5 cm above the table), and it moved at most 1.5 cm in the
     palm's frame during the hold: under a third of the block's width, still between thumb and
-    fist; creeping that fast it would drop within a minute. Measured: about 10.1 cm and
-    0.07 cm (quick: 10.1 cm and 0.04 cm).</description>
+    fist; creeping that fast it would drop within a minute. Measured: about 10.0 cm and
+    0.06 cm (quick: 10.1 cm and 0.05 cm).</description>
   <robot root="hand"/>
   <robot root="arm"/>
   <settings timestep="0.002" iterations="80"/>

@@ -24,8 +24,8 @@
     Pass: its centre of mass ends at least 5 cm higher than on the table (its bottom at least
     5 cm above the table), and it moved at most 1.5 cm in the palm's frame during the hold:
     along its axis that leaves it in the 8 cm wide fist; creeping that fast it would drop
-    within a minute. Measured: about 10.1 cm and 0.16 cm (quick: 10.1 cm and
-    0.08 cm).</description>
+    within a minute. Measured: about 10.1 cm and 0.05 cm (quick: 10.1 cm and
+    0.05 cm).</description>
   <robot root="hand"/>
   <robot root="arm"/>
   <settings timestep="0.002" iterations="80"/>

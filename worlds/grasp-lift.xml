@@ -18,7 +18,7 @@
      the grasp of its scenario wants the object, carried into the world by the forward
      kinematics of the arm pose that the scenario drives to (the hand horizontal, S2 + E1 + H1 =
      90, H1 22 cm out from the base's axis):
-       cube          palm (6.46, 9.3, 5.0), palm down, H1 at y 80.0
+       cube          palm (4.3, 9.5, 4.5), palm down, H1 at y 79.5
        block-small   palm (4.7, 9.49, 3.8), palm down, H1 at y 79.3
        block-large   palm (4.5, 8.68, 5.3), palm down, H1 at y 82.3
        long-cylinder palm (0, 7.8, 3.0), palm turned to face it (H2 = 90, thumb up), H1 at
@@ -70,7 +70,7 @@
   </instance>
   <!-- 4 cm edge, 20 g -->
   <instance name="cube" prototype="cube">
-    <position>-3.47 74 63.23</position>
+    <position>-5.64 74 63.09</position>
     <rotationaxis>0 1 0 -9</rotationaxis>
   </instance>
   <!-- 4.4 x 4.4 cm, 8 cm tall, 100 g -->
