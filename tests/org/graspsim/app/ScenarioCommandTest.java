@@ -54,6 +54,7 @@ class ScenarioCommandTest {
         var summary = LogReader.read(log, step -> { });
         assertTrue(summary.complete());
         assertEquals(1.0, summary.lastTime(), 0.003);
+        assertEquals(100, summary.steps(), "every 5th of 500 steps (the default --every 5)");
     }
 
     @Test

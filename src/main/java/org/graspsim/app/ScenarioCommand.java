@@ -37,9 +37,14 @@ final class ScenarioCommand implements Callable<Integer> {
     private String robot;
 
     @Option(names = "--record", paramLabel = "LOG",
-            description = "record every step of the simulator into LOG (watch it with"
+            description = "record the simulator's steps into LOG (watch it with"
                     + " 'graspsim replay LOG')")
     private Path record;
+
+    @Option(names = "--every", paramLabel = "N", defaultValue = "5",
+            description = "with --record: every Nth step (default: ${DEFAULT-VALUE}, 100 Hz at"
+                    + " 1/500 s; 1 records every step, about 17 kB a step for the full rig)")
+    private int every;
 
     @Option(names = "--out", paramLabel = "DIR",
             description = "where to write (default: experiments/scenario-NAME)")
@@ -59,10 +64,14 @@ final class ScenarioCommand implements Callable<Integer> {
             throw new InputException("--record needs the simulator (--robot sim); the mock has"
                     + " no bodies to record");
         }
+        if (every < 1) {
+            throw new InputException("--every " + every + ": expected a whole number >= 1");
+        }
         String name = ScenarioReader.read(file).name();
         Path dir = out != null ? out : Path.of("experiments", "scenario-" + name);
         PrintWriter o = spec.commandLine().getOut();
-        ScenarioExperiment e = ScenarioExperiment.file(file, target, Optional.ofNullable(record));
+        ScenarioExperiment e = ScenarioExperiment.file(file, target, Optional.ofNullable(record),
+                every);
         Path parent = file.toAbsolutePath().getParent();
         Outcome outcome = ExperimentCommand.execute(e, new ExperimentSettings(quick, dir, parent,
                 parent), o);

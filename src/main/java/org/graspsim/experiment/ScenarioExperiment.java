@@ -39,14 +39,16 @@ public final class ScenarioExperiment implements Experiment {
     private final Optional<Path> file;
     private final Target target;
     private final Optional<Path> record;
+    private final int every;
 
     private ScenarioExperiment(String name, String title, Optional<Path> file, Target target,
-            Optional<Path> record) {
+            Optional<Path> record, int every) {
         this.name = name;
         this.title = title;
         this.file = file;
         this.target = target;
         this.record = record;
+        this.every = every;
     }
 
     /**
@@ -58,7 +60,7 @@ public final class ScenarioExperiment implements Experiment {
      */
     static ScenarioExperiment named(String name, String title) {
         return new ScenarioExperiment(name, title, Optional.empty(), Target.SIMULATOR,
-                Optional.empty());
+                Optional.empty(), 1);
     }
 
     /**
@@ -67,11 +69,13 @@ public final class ScenarioExperiment implements Experiment {
      * @param file the scenario file
      * @param target simulator or mock
      * @param record a log to record the simulator's steps into (ignored on the mock)
+     * @param every record every Nth step (&ge; 1)
      * @return the experiment, named "scenario"
      */
-    public static ScenarioExperiment file(Path file, Target target, Optional<Path> record) {
+    public static ScenarioExperiment file(Path file, Target target, Optional<Path> record,
+            int every) {
         return new ScenarioExperiment("scenario", "Scenario " + file, Optional.of(file), target,
-                record);
+                record, every);
     }
 
     @Override
@@ -121,7 +125,7 @@ public final class ScenarioExperiment implements Experiment {
         for (Scenario s : scenarios) {
             ScenarioResult result;
             try (ScenarioRig rig = target == Target.MOCK ? ScenarioRig.mock(s)
-                    : ScenarioRig.simulated(s, record, 1)) {
+                    : ScenarioRig.simulated(s, record, every)) {
                 run.progress("%s on the %s, %.1f simulated s", s.name(),
                         target == Target.MOCK ? "mock" : "simulator", s.duration(run.quick()));
                 result = ScenarioRunner.run(s, rig, run.quick(), line -> run.progress("%s",
