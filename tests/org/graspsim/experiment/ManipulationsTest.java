@@ -18,7 +18,7 @@ import org.graspsim.scenario.CheckResult;
 import org.graspsim.scenario.Scenario;
 import org.graspsim.scenario.ScenarioReader;
 import org.graspsim.scenario.ScenarioResult;
-import org.graspsim.scenario.ScenarioRig;
+import org.graspsim.scenario.Rig;
 import org.graspsim.scenario.ScenarioRunner;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -159,7 +159,7 @@ class ManipulationsTest {
         for (Path f : all) {
             Scenario s = ScenarioReader.read(f);
             ScenarioResult r;
-            try (ScenarioRig rig = ScenarioRig.mock(s)) {
+            try (Rig rig = Rig.mock(s)) {
                 r = ScenarioRunner.run(s, rig, true, line -> { });
             }
             assertTrue(r.passed(), f + ": " + r.checks());

@@ -84,7 +84,7 @@ class ScenarioRunnerTest {
                   </expect>
                 """);
         ScenarioResult r;
-        try (ScenarioRig rig = ScenarioRig.simulated(s, Optional.empty(), 1)) {
+        try (Rig rig = Rig.simulated(s, Optional.empty(), 1)) {
             r = ScenarioRunner.run(s, rig, false, line -> { });
         }
         assertEquals(1.5, r.seconds(), 1e-9);
@@ -121,7 +121,7 @@ class ScenarioRunnerTest {
                   <expect><lifted body="crate" min="1"/></expect>
                 """);
         ScenarioResult r;
-        try (ScenarioRig rig = ScenarioRig.mock(s)) {
+        try (Rig rig = Rig.mock(s)) {
             r = ScenarioRunner.run(s, rig, true, line -> { });
         }
         assertEquals(1.1, r.seconds(), 1e-9, "quick wait");
@@ -143,7 +143,7 @@ class ScenarioRunnerTest {
     @Test
     void robotBodiesAreTheRootAndEverythingBelowIt() throws IOException {
         Scenario s = scenario(BEND);
-        try (ScenarioRig rig = ScenarioRig.simulated(s, Optional.empty(), 1)) {
+        try (Rig rig = Rig.simulated(s, Optional.empty(), 1)) {
             assertTrue(rig.robotBodies().containsAll(List.of("hand", "hand/ff/distal",
                     "hand/lfmeta")), rig.robotBodies().toString());
             assertFalse(rig.robotBodies().contains("crate"));
@@ -154,7 +154,7 @@ class ScenarioRunnerTest {
     void recordsTheRunForReplay() throws IOException {
         Scenario s = scenario(BEND);
         Path log = dir.resolve("run.log.xml");
-        try (ScenarioRig rig = ScenarioRig.simulated(s, Optional.of(log), 5)) {
+        try (Rig rig = Rig.simulated(s, Optional.of(log), 5)) {
             ScenarioRunner.run(s, rig, true, line -> { });
         }
         var summary = LogReader.read(log, step -> { });
@@ -172,7 +172,7 @@ class ScenarioRunnerTest {
                   </move>
                   <expect><lifted body="ghost" min="1"/></expect>
                 """);
-        try (ScenarioRig rig = ScenarioRig.simulated(s, Optional.empty(), 1)) {
+        try (Rig rig = Rig.simulated(s, Optional.empty(), 1)) {
             InputFileException e = assertThrows(InputFileException.class,
                     () -> ScenarioRunner.run(s, rig, false, line -> { }));
             assertEquals(List.of(4, 5, 7), e.problems().stream().map(p -> p.where().line())

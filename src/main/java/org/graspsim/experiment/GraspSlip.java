@@ -81,12 +81,11 @@ final class GraspSlip {
         return new Slide(moved.length(), moved.dot(downInPalm), touchesHand(w));
     }
 
-    /** Whether a contact of the last step joins the object and a body of the hand. */
+    /** Whether the object touches the hand (its root body or one below it) in the last step. */
     private static boolean touchesHand(SimulatedWorld w) {
-        String hand = PALM.substring(0, PALM.indexOf('/') + 1);
-        return w.physics().contacts().stream().anyMatch(c -> c.bodyA().equals(OBJECT)
-                && c.bodyB().startsWith(hand) || c.bodyB().equals(OBJECT)
-                && c.bodyA().startsWith(hand));
+        String hand = PALM.substring(0, PALM.indexOf('/'));
+        return w.physics().touching(OBJECT, Double.POSITIVE_INFINITY).stream()
+                .anyMatch(b -> b.equals(hand) || b.startsWith(hand + "/"));
     }
 
     private static Vec3 inPalm(PhysicsBody palm, PhysicsBody object) {

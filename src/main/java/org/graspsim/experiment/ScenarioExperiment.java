@@ -13,7 +13,7 @@ import org.graspsim.scenario.CheckResult;
 import org.graspsim.scenario.Scenario;
 import org.graspsim.scenario.ScenarioReader;
 import org.graspsim.scenario.ScenarioResult;
-import org.graspsim.scenario.ScenarioRig;
+import org.graspsim.scenario.Rig;
 import org.graspsim.scenario.ScenarioRunner;
 import org.graspsim.scenario.Timeline;
 
@@ -124,8 +124,8 @@ public final class ScenarioExperiment implements Experiment {
         List<Scenario> scenarios = files.stream().map(ScenarioReader::read).toList();
         for (Scenario s : scenarios) {
             ScenarioResult result;
-            try (ScenarioRig rig = target == Target.MOCK ? ScenarioRig.mock(s)
-                    : ScenarioRig.simulated(s, record, every)) {
+            try (Rig rig = target == Target.MOCK ? Rig.mock(s)
+                    : Rig.simulated(s, record, every)) {
                 run.progress("%s on the %s, %.1f simulated s", s.name(),
                         target == Target.MOCK ? "mock" : "simulator", s.duration(run.quick()));
                 result = ScenarioRunner.run(s, rig, run.quick(), line -> run.progress("%s",

@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.Optional;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.Robot;
+import org.graspsim.scenario.Rig;
 
 /**
  * The step response of a coupled finger's J2, with J1 following (thesis 7.2): the finger is
@@ -102,7 +103,7 @@ final class StepResponse {
     /**
      * Measures one step.
      *
-     * @param rig the robot and its clock
+     * @param rig the hand (its first robot) and its clock
      * @param finger e.g. "MF"
      * @param from the start angle of J2 (and J1), deg
      * @param to the goal, deg
@@ -112,7 +113,7 @@ final class StepResponse {
      */
     static Curve measure(Rig rig, String finger, double from, double to, double settle,
             double record) {
-        Robot robot = rig.robot();
+        Robot robot = rig.robots().get(0);
         Joint j2 = robot.requireJoint(finger + "J2");
         Joint j1 = robot.requireJoint(finger + "J1");
         Optional<Joint> j0 = robot.joint(finger + "J0");

@@ -2,6 +2,8 @@ package org.graspsim.experiment;
 
 import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
+import org.graspsim.scenario.Rig;
 import org.graspsim.sim.devices.SimulatedWorld;
 
 /**
@@ -47,17 +49,17 @@ public final class StepResponseExperiment implements Experiment {
         double settle = run.quick() ? 1.0 : 2.0;
         double record = run.quick() ? 1.5 : 4.0;
         SimulatedWorld world = SimSettings.THESIS.load(run.world("default.xml"));
-        Rig rig = Rig.simulated(world, "hand");
         run.note(String.format(Locale.ROOT, "World `default.xml` at %s. Each step: the finger is"
                 + " brought to the start angle through MFJ0 (J0 = J1 + J2, split evenly onto the"
                 + " J1 and J2 controllers), left %.1f s to settle, then the target is changed and"
                 + " %.1f s are recorded (the thesis recorded 4 s). Settling time: from the"
                 + " step until J2 stays within %.0f° of the target. Dead time: until J2 has moved"
                 + " 0.5° towards it.", SimSettings.THESIS, settle, record, BAND));
-        for (Step s : STEPS) {
-            StepResponse.Curve c = StepResponse.measure(rig, "MF", s.from(), s.to(), settle,
-                    record);
-            report(run, s, c);
+        try (Rig rig = Rig.simulated(world, List.of("hand"), Optional.empty(), 1)) {
+            for (Step s : STEPS) {
+                report(run, s, StepResponse.measure(rig, "MF", s.from(), s.to(), settle,
+                        record));
+            }
         }
         run.note("Thesis 7.2: on the real hand both steps take about 2 s to within 2°, and the"
                 + " small step starts moving much later (static friction, fig. 7.11); J1 stays"

@@ -7,7 +7,7 @@
  * org.graspsim.experiment.ExperimentRun}, which writes {@code results.csv} and {@code report.md}
  * and gives the {@link org.graspsim.experiment.Outcome}. Experiments that only command joints
  * are written against the {@link org.graspsim.robot.Robot} interface through a {@link
- * org.graspsim.experiment.Rig}, so they run on the simulator and on the mock. {@link
+ * org.graspsim.scenario.Rig}, so they run on the simulator and on the mock. {@link
  * org.graspsim.experiment.Experiments} lists them by name for {@code graspsim experiment}.
  */
 package org.graspsim.experiment;

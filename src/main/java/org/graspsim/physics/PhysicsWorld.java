@@ -11,10 +11,12 @@ import com.bulletphysics.dynamics.constraintsolver.SequentialImpulseConstraintSo
 import com.bulletphysics.dynamics.constraintsolver.SolverMode;
 import java.util.ArrayList;
 import java.util.Collections;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.Set;
 import javax.vecmath.Vector3f;
 import org.graspsim.core.Checks;
 import org.graspsim.core.math.Vec3;
@@ -248,6 +250,29 @@ public final class PhysicsWorld {
                 out.add(new Contact(ba.name(), bb.name(), Converter.toVec3(a),
                         Converter.toVec3(b), Converter.toVec3(n), p.getDistance(),
                         p.appliedImpulse));
+            }
+        }
+        return out;
+    }
+
+    /**
+     * The bodies a body touches in the last step: those sharing a contact point with it whose
+     * surfaces are at most {@code maxDistance} apart.
+     *
+     * @param body the body's name
+     * @param maxDistance the largest separation that still counts, cm
+     * @return the other bodies' names
+     */
+    public Set<String> touching(String body, double maxDistance) {
+        Set<String> out = new HashSet<>();
+        for (Contact c : contacts()) {
+            if (c.distance() > maxDistance) {
+                continue;
+            }
+            if (c.bodyA().equals(body)) {
+                out.add(c.bodyB());
+            } else if (c.bodyB().equals(body)) {
+                out.add(c.bodyA());
             }
         }
         return out;

@@ -7,7 +7,7 @@ import java.util.Objects;
  * The outcome of one scenario run.
  *
  * @param scenario the scenario
- * @param rig what it ran on (see {@link ScenarioRig#description()})
+ * @param rig what it ran on (see {@link Rig#description()})
  * @param quick whether the quick durations applied
  * @param seconds the simulated time, s
  * @param checks the criteria's results, in file order (on the mock, the joint check)

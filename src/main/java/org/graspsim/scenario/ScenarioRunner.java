@@ -16,7 +16,7 @@ import org.graspsim.robot.Robot;
 import org.graspsim.world.Limit;
 
 /**
- * Runs a {@link Scenario} on a {@link ScenarioRig}: checks every joint, target and body name
+ * Runs a {@link Scenario} on a {@link Rig}: checks every joint, target and body name
  * against the rig first (all problems at once, with their lines), then runs the phases step by
  * step — a {@link Phase.Move} writes the interpolated target of each of its joints before every
  * step of its duration, so a target ramps from its value at the phase's start to the given angle
@@ -35,7 +35,7 @@ public final class ScenarioRunner {
     private static final double PROGRESS_PERIOD = 2.0;
 
     private final Scenario scenario;
-    private final ScenarioRig rig;
+    private final Rig rig;
     private final boolean quick;
     private final Consumer<String> progress;
     private final Map<String, Joint> joints = new LinkedHashMap<>();
@@ -45,7 +45,7 @@ public final class ScenarioRunner {
     private long steps;
     private int sampleEvery;
 
-    private ScenarioRunner(Scenario scenario, ScenarioRig rig, boolean quick,
+    private ScenarioRunner(Scenario scenario, Rig rig, boolean quick,
             Consumer<String> progress) {
         this.scenario = scenario;
         this.rig = rig;
@@ -63,7 +63,7 @@ public final class ScenarioRunner {
      * @return the result
      * @throws InputFileException listing every joint, target or body the rig does not have
      */
-    public static ScenarioResult run(Scenario scenario, ScenarioRig rig, boolean quick,
+    public static ScenarioResult run(Scenario scenario, Rig rig, boolean quick,
             Consumer<String> progress) {
         return new ScenarioRunner(scenario, rig, quick, progress).run();
     }

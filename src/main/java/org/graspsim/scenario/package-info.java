@@ -7,7 +7,7 @@
  * the joint motion is checked. Format: {@code docs/scenario-format.md}.
  *
  * <p>Data flow: {@link ScenarioReader} (file → {@link Scenario}) → {@link ScenarioRunner} (phases
- * over a {@link ScenarioRig}, observed by the {@link Expectation}s through a {@link BodyProbe}) →
+ * over a {@link Rig}, observed by the {@link Expectation}s through a {@link BodyProbe}) →
  * {@link ScenarioResult}.
  */
 package org.graspsim.scenario;

@@ -1,0 +1,123 @@
+package org.graspsim.scenario;
+
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Optional;
+import java.util.Set;
+import org.graspsim.robot.Robot;
+import org.graspsim.robot.mock.MockRobot;
+import org.graspsim.sim.devices.SimulatedWorld;
+
+/**
+ * Robots stepped one fixed step at a time from the calling thread, so that a program written
+ * against the {@link Robot} interface (a scenario, an experiment's procedure) runs headless, as
+ * fast as possible and reproducibly on the simulator and on the mock alike; on the simulator
+ * also the bodies that criteria read.
+ */
+public interface Rig extends AutoCloseable {
+    /**
+     * What runs, for reports.
+     *
+     * @return e.g. "simulator (worlds/grasp-lift.xml, 1/500 s, 80 iterations)"
+     */
+    String description();
+
+    /**
+     * The robots, in the order asked for.
+     *
+     * @return the robots; targets written to them take effect at the next step
+     */
+    List<Robot> robots();
+
+    /**
+     * The step length.
+     *
+     * @return s
+     */
+    double timestep();
+
+    /** Runs one step; afterwards the robots publish that step's values. */
+    void step();
+
+    /**
+     * Runs steps.
+     *
+     * @param steps how many (&ge; 0)
+     */
+    default void advance(int steps) {
+        for (int i = 0; i < steps; i++) {
+            step();
+        }
+    }
+
+    /**
+     * The bodies, where there are any.
+     *
+     * @return the probe on the simulator, empty on the mock
+     */
+    Optional<BodyProbe> bodies();
+
+    /**
+     * The names of the robots' bodies (hand and arm links), for "touches no robot body".
+     *
+     * @return body names (empty on the mock)
+     */
+    Set<String> robotBodies();
+
+    /** Releases the robots (and completes a recording). */
+    @Override
+    void close();
+
+    /**
+     * The robots below some roots of a simulated world, stepped by its simulator.
+     *
+     * @param world the world at its settings, not stepped by any other thread
+     * @param roots the robot roots, e.g. "hand", "arm"
+     * @param record a log file to record every {@code every}-th step into, if wanted
+     * @param every record every Nth step (&ge; 1)
+     * @return the rig
+     * @throws org.graspsim.core.InputException if a root has no robot joints
+     */
+    static Rig simulated(SimulatedWorld world, List<String> roots, Optional<Path> record,
+            int every) {
+        return new SimulatedRig(world, roots, record, every);
+    }
+
+    /**
+     * A scenario's world on the simulator, at the scenario's step length and iterations.
+     *
+     * @param scenario the scenario
+     * @param record a log file to record every {@code every}-th step into, if wanted
+     * @param every record every Nth step (&ge; 1)
+     * @return the rig at time 0
+     * @throws org.graspsim.core.InputException if the world or a robot root is broken
+     */
+    static Rig simulated(Scenario scenario, Optional<Path> record, int every) {
+        SimulatedWorld world = SimulatedWorld.load(scenario.world());
+        world.simulator().setTimestep(scenario.stepLength());
+        world.simulator().setIterations(scenario.solverIterations());
+        return simulated(world, scenario.robotRoots(), record, every);
+    }
+
+    /**
+     * A mock robot advanced by fixed steps (its own clock thread not started).
+     *
+     * @param mock the mock
+     * @param timestep s (&gt; 0)
+     * @return the rig
+     */
+    static Rig mock(MockRobot mock, double timestep) {
+        return new MockRig(mock, timestep);
+    }
+
+    /**
+     * The mock robot with the joints (names and ranges) the scenario's robots have in its world.
+     *
+     * @param scenario the scenario
+     * @return the rig at time 0
+     * @throws org.graspsim.core.InputException if the world or a robot root is broken
+     */
+    static Rig mock(Scenario scenario) {
+        return mock(MockRig.likeWorld(scenario), scenario.stepLength());
+    }
+}
