@@ -14,6 +14,7 @@ import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
 import org.graspsim.core.InputFileException;
+import org.graspsim.core.SafeXml;
 import org.graspsim.core.SourceLocation;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
@@ -108,9 +109,7 @@ public final class LogReader {
         }
 
         Summary parse() {
-            XMLInputFactory f = XMLInputFactory.newFactory();
-            f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
-            f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
+            XMLInputFactory f = SafeXml.inputFactory();
             f.setProperty(XMLInputFactory.IS_COALESCING, false);
             boolean started = false;
             try {

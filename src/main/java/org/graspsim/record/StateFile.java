@@ -19,6 +19,7 @@ import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
 import javax.xml.stream.XMLStreamWriter;
 import org.graspsim.core.InputFileException;
+import org.graspsim.core.SafeXml;
 import org.graspsim.core.SourceLocation;
 import org.graspsim.physics.PhysicsState;
 import org.graspsim.sim.Simulator;
@@ -81,9 +82,7 @@ public final class StateFile {
             throw new InputFileException(SourceLocation.of(file), "no such state file");
         }
         try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
-            XMLInputFactory f = XMLInputFactory.newFactory();
-            f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
-            f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
+            XMLInputFactory f = SafeXml.inputFactory();
             return new Reader(file, f.createXMLStreamReader(in)).read();
         } catch (IOException e) {
             throw new InputFileException(SourceLocation.of(file), "cannot read the state file: "

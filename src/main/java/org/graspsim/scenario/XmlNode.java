@@ -17,6 +17,7 @@ import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
 import org.graspsim.core.InputFileException;
+import org.graspsim.core.SafeXml;
 import org.graspsim.core.SourceLocation;
 
 /**
@@ -48,9 +49,8 @@ record XmlNode(String name, SourceLocation where, Map<String, String> attributes
             throw new InputFileException(SourceLocation.of(file), "no such scenario file"
                     + (Files.isDirectory(file) ? " (it is a directory)" : ""));
         }
-        XMLInputFactory f = XMLInputFactory.newFactory();
-        f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
-        f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
+        XMLInputFactory f = SafeXml.inputFactory();
+        // undefined entities arrive as ENTITY_REFERENCE events, reported below
         f.setProperty(XMLInputFactory.IS_REPLACING_ENTITY_REFERENCES, false);
         try (InputStream in = Files.newInputStream(file)) {
             XMLStreamReader r = f.createXMLStreamReader(in);
