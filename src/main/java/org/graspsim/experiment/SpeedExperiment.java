@@ -52,6 +52,9 @@ public final class SpeedExperiment implements Experiment {
                 + " figs. 7.1-7.3)";
     }
 
+    /** Steps run at the thesis's settings before the first point is measured. */
+    private static final int WARM_UP_STEPS = 3000;
+
     private static List<SimSettings> timestepSweep(boolean quick) {
         List<Integer> sps = quick ? List.of(100, 500) : List.of(100, 200, 300, 500, 600, 800,
                 1000);
@@ -66,7 +69,7 @@ public final class SpeedExperiment implements Experiment {
 
     @Override
     public void run(ExperimentRun run) {
-        double seconds = run.quick() ? 0.4 : 3.0;
+        double seconds = run.quick() ? 1.0 : 3.0;
         run.note(String.format(Locale.ROOT, "Each point: %.1f s simulated, measured after a"
                 + " warm-up in the same world (the settings change between points, the world"
                 + " runs on). Real-time factor = simulated time / wall time; 0.5 means two"
@@ -120,7 +123,8 @@ public final class SpeedExperiment implements Experiment {
                 j3.add(hand.requireJoint(f + "J3"));
             }
         }
-        run(w, j3, run.quick() ? 0.3 : 1.0); // warm-up
+        // warm-up by steps, not simulated time: the JIT needs a few thousand steps in any sweep
+        run(w, j3, WARM_UP_STEPS * w.simulator().timestep());
         List<Point> out = new ArrayList<>();
         for (SimSettings s : settings) {
             s.apply(w);
