@@ -22,6 +22,7 @@
     <lwjgl.version>3.3.4</lwjgl.version>
     <!-- test groups excluded by default; "hardware" needs a real glove or hand -->
     <excludedGroups>hardware</excludedGroups>
+    <skipTests>false</skipTests>
   </properties>
 
   <dependencyManagement>
@@ -175,6 +176,24 @@
               </target>
             </configuration>
           </execution>
+          <!-- the tests' Python environment (python-can for the CAN hand emulator, ...):
+               target/pyenv from tests/python-requirements.txt, reused while that file is
+               unchanged; not made when the tests are skipped (the launcher's build) -->
+          <execution>
+            <id>python-env</id>
+            <phase>generate-test-resources</phase>
+            <goals><goal>run</goal></goals>
+            <configuration>
+              <skip>${skipTests}</skip>
+              <target>
+                <exec executable="bash" failonerror="true" dir="${project.basedir}">
+                  <arg value="tests/python/ensure-venv.sh"/>
+                  <arg value="${project.build.directory}/pyenv"/>
+                  <arg value="tests/python-requirements.txt"/>
+                </exec>
+              </target>
+            </configuration>
+          </execution>
         </executions>
       </plugin>
 
@@ -187,6 +206,7 @@
           <redirectTestOutputToFile>true</redirectTestOutputToFile>
           <systemPropertyVariables>
             <graspsim.root>${project.basedir}</graspsim.root>
+            <graspsim.python>${project.build.directory}/pyenv/bin/python</graspsim.python>
           </systemPropertyVariables>
           <includes>
             <include>**/*Test.java</include>

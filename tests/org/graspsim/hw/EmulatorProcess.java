@@ -14,6 +14,7 @@ import java.util.List;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
+import org.graspsim.PythonEnv;
 
 /**
  * A Python emulator from tests/emulators run as a child process: stdout lines are queued,
@@ -40,16 +41,18 @@ public final class EmulatorProcess implements AutoCloseable {
     }
 
     /**
-     * Starts python3 with a script from tests/emulators.
+     * Starts the tests' Python ({@link PythonEnv#interpreter()}) with a script from
+     * tests/emulators; fails with a clear message when python-can is not importable.
      *
      * @param script the file name
      * @param args its arguments
      * @return the running emulator
-     * @throws IOException if python3 cannot be started
+     * @throws IOException if the interpreter cannot be started
      */
     public static EmulatorProcess start(String script, String... args) throws IOException {
         List<String> cmd = new ArrayList<>();
-        cmd.add("python3");
+        PythonEnv.require("can", "python-can==4.6.1");
+        cmd.add(PythonEnv.interpreter());
         cmd.add("-u");
         cmd.add(emulatorDir().resolve(script).toString());
         cmd.addAll(List.of(args));
