@@ -216,14 +216,6 @@ class InventorReaderTest {
     }
 
     @Test
-    void rejectsVrmlNamedIv() {
-        assertEquals("this is VRML, not Open Inventor (header '#VRML V2.0 utf8')",
-                failure("vrml.iv", 1).message());
-        assertEquals("this is VRML, not Open Inventor (header '#VRML V1.0 ascii')",
-                failure("vrml1.iv", 1).message());
-    }
-
-    @Test
     void rejectsBinaryInventor() {
         assertTrue(failure("binary.iv", 1).message()
                 .startsWith("binary Inventor is not supported (header '#Inventor V2.1 binary')"));

@@ -28,7 +28,9 @@ class MeshFormatsTest {
         "cube_colours.off, 0.5", "cube_normals.off, 0.5", "CUBE_UPPER.OFF, 0.5",
         "cube_ifs.iv, 0.5", "cube_ifs_v1.iv, 0.5", "cube_primitive.iv, 0.5",
         "cube_faceset.iv, 0.5", "faceset_start.iv, 0.5", "vertexproperty.iv, 0.5",
-        "crlf.iv, 0.5", "stray_brace.iv, 0", "include.iv, 0"
+        "crlf.iv, 0.5", "stray_brace.iv, 0", "include.iv, 0",
+        "vrml_cube_ifs.wrl, 0.5", "vrml_cube_named.iv, 0.5", "vrml_cube_box.wrl, 0.5",
+        "vrml_cube_ccw_false.wrl, 0.5"
     })
     void unitCubeInEveryFormat(String file, double centre) {
         MeshLoad load = load(file);
@@ -49,7 +51,8 @@ class MeshFormatsTest {
                 () -> load("cube.stl"));
         assertTrue(e.getMessage().contains("'.stl'"), e.getMessage());
         assertTrue(e.getMessage().contains(".obj") && e.getMessage().contains(".iv")
-                && e.getMessage().contains(".off"), e.getMessage());
+                && e.getMessage().contains(".off") && e.getMessage().contains(".wrl"),
+                e.getMessage());
     }
 
     @Test

@@ -76,8 +76,11 @@ final class InventorParser {
         SourceLocation line1 = new SourceLocation(file, 1, 0);
         String[] w = header.split("\\s+");
         if (header.startsWith("#VRML")) {
-            throw new InputFileException(line1,
-                    "this is VRML, not Open Inventor (header '" + header + "')");
+            // VRML 2.0 goes to VrmlReader before this parser is asked (MeshFiles.read)
+            throw new InputFileException(line1, (header.startsWith("#VRML V1.0")
+                    ? "VRML 1.0 is not supported" : "this is VRML, not Open Inventor")
+                    + " (header '" + header + "'); graspsim reads VRML 2.0 ('"
+                    + VrmlParser.HEADER + "') and Open Inventor ASCII");
         }
         if (w.length >= 3 && w[0].equals("#Inventor")
                 && (w[1].equals("V1.0") || w[1].equals("V2.0") || w[1].equals("V2.1"))) {

@@ -14,14 +14,16 @@ import org.graspsim.core.SourceLocation;
 /** Reads mesh files by their extension, and writes OFF. */
 public final class MeshFiles {
     /** The extensions {@link #read} understands, lower case. */
-    public static final List<String> EXTENSIONS = List.of("obj", "iv", "off");
+    public static final List<String> EXTENSIONS = List.of("obj", "iv", "off", "wrl");
 
     private MeshFiles() {}
 
     /**
-     * Reads a mesh file: Wavefront OBJ ({@code .obj}), Open Inventor ASCII ({@code .iv}) or
-     * OFF ({@code .off}), by the extension in any case. Coordinates are taken as they are (no
-     * unit conversion); degenerate triangles are dropped and counted.
+     * Reads a mesh file: Wavefront OBJ ({@code .obj}), Open Inventor ASCII ({@code .iv}), OFF
+     * ({@code .off}) or VRML 2.0 ({@code .wrl}), by the extension in any case; an {@code .iv}
+     * file whose first line is a VRML 2.0 header ({@code #VRML V2.0 utf8}, as many of
+     * GraspIt!'s models are) is read as VRML. Coordinates are taken as they are (no unit
+     * conversion); degenerate triangles are dropped and counted.
      *
      * @param file the file
      * @return the mesh with warnings and the count of dropped triangles
@@ -34,13 +36,16 @@ public final class MeshFiles {
         String ext = dot < 0 ? "" : name.substring(dot + 1).toLowerCase(Locale.ROOT);
         return switch (ext) {
             case "obj" -> ObjReader.read(file);
-            case "iv" -> InventorReader.read(file);
+            case "iv" -> VrmlParser.isVrml2(TextLines.firstLine(file)) ? VrmlReader.read(file)
+                    : InventorReader.read(file);
+            case "wrl" -> VrmlReader.read(file);
             case "off" -> OffReader.read(file);
             default -> throw new InputFileException(SourceLocation.of(file),
                     "unknown mesh file type "
                             + (ext.isEmpty() ? "(no extension)" : "'." + ext + "'")
-                            + "; supported are .obj (Wavefront), .iv (Open Inventor ASCII) and"
-                            + " .off (Object File Format)");
+                            + "; supported are .obj (Wavefront), .iv (Open Inventor ASCII, or"
+                            + " VRML 2.0 by its header), .off (Object File Format) and .wrl"
+                            + " (VRML 2.0)");
         };
     }
 

@@ -76,6 +76,29 @@ final class TextLines {
         return new String(readBytes(file), StandardCharsets.ISO_8859_1);
     }
 
+    /**
+     * The first line of a file (at most its first 256 bytes), to tell formats apart by content.
+     *
+     * @param file the file
+     * @return the line without its terminator
+     * @throws InputFileException if the file is missing or cannot be read
+     */
+    static String firstLine(Path file) {
+        byte[] head;
+        try (java.io.InputStream in = Files.newInputStream(file)) {
+            head = in.readNBytes(256);
+        } catch (NoSuchFileException e) {
+            throw new InputFileException(SourceLocation.of(file), "mesh file not found");
+        } catch (IOException e) {
+            throw new InputFileException(SourceLocation.of(file), "cannot read mesh file: " + e);
+        }
+        int end = 0;
+        while (end < head.length && head[end] != '\n' && head[end] != '\r') {
+            end++;
+        }
+        return new String(head, 0, end, StandardCharsets.ISO_8859_1);
+    }
+
     private static byte[] readBytes(Path file) {
         try {
             return Files.readAllBytes(file);
