@@ -141,6 +141,19 @@ class ScenarioRunnerTest {
     }
 
     @Test
+    void acceptsFullJointPathsBesideRobotNames() throws IOException {
+        Scenario s = scenario(BEND.replace("joint=\"FFJ3\"", "joint=\"hand/ff/J3\""));
+        ScenarioResult r;
+        try (Rig rig = Rig.mock(s)) {
+            r = ScenarioRunner.run(s, rig, true, line -> { });
+        }
+        double[] t = r.timeline().column("time_s");
+        double[] target3 = r.timeline().column("FFJ3_target_deg");
+        assertEquals(30, target3[t.length - 1], 1e-9, "hand/ff/J3 drove FFJ3");
+        assertTrue(r.passed(), r.checks().toString());
+    }
+
+    @Test
     void robotBodiesAreTheRootAndEverythingBelowIt() throws IOException {
         Scenario s = scenario(BEND);
         try (Rig rig = Rig.simulated(s, Optional.empty(), 1)) {

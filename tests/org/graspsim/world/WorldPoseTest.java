@@ -121,6 +121,37 @@ class WorldPoseTest {
         assertTrue(e.getMessage().contains("initial"), e.getMessage());
     }
 
+    @Test
+    void acceptsTheRobotNameOfAJointBelowItsRoot() throws IOException {
+        // only instance "b": its joint b/J has the robot name J (root b)
+        Path f = dir.resolve("one.xml");
+        Files.writeString(f, String.format(WORLD, "<pose><joint name=\"J\" initial=\"-30\"/></pose>")
+                .replace("<instance name=\"a\" prototype=\"finger\"/>", ""));
+        AssembledWorld w = WorldAssembler.assemble(WorldReader.read(f));
+        assertEquals(-30, joint(w, "b/J").initial(), 0);
+    }
+
+    @Test
+    void refusesAnAmbiguousRobotNameNamingEveryJointItCouldBe() throws IOException {
+        Path f = write("<pose><joint name=\"J\" initial=\"-30\"/></pose>");
+        InputFileException e = assertThrows(InputFileException.class,
+                () -> WorldAssembler.assemble(WorldReader.read(f)));
+        assertTrue(e.getMessage().contains("<pose> joint 'J' is ambiguous: it is the robot name"
+                + " of a/J, b/J; write the full name"), e.getMessage());
+    }
+
+    @Test
+    void refusesAJointPosedByBothItsNames() throws IOException {
+        Path f = dir.resolve("twice.xml");
+        Files.writeString(f, String.format(WORLD, "<pose><joint name=\"b/J\" initial=\"-30\"/>"
+                + "<joint name=\"J\" initial=\"5\"/></pose>")
+                .replace("<instance name=\"a\" prototype=\"finger\"/>", ""));
+        InputFileException e = assertThrows(InputFileException.class,
+                () -> WorldAssembler.assemble(WorldReader.read(f)));
+        assertTrue(e.getMessage().contains("<pose> names joint 'J' a second time"),
+                e.getMessage());
+    }
+
     private static JointPlan joint(AssembledWorld w, String name) {
         return w.joints().stream().filter(j -> j.name().equals(name)).findFirst().orElseThrow();
     }

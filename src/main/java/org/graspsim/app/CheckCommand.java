@@ -12,6 +12,7 @@ import org.graspsim.record.StateReport;
 import org.graspsim.sim.devices.SimulatedWorld;
 import org.graspsim.world.AssembledWorld;
 import org.graspsim.world.ConnectorSpec;
+import org.graspsim.world.JointNames;
 import org.graspsim.world.JointPlan;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -76,7 +77,7 @@ final class CheckCommand implements Callable<Integer> {
             }
         }
         if (!physics.joints().isEmpty()) {
-            out.println("joints (limits in degrees or cm):");
+            out.println("joints (limits in degrees or cm; Shadow Hand joints with Shadow's name):");
         }
         printJoints(out, physics);
         printDevices(out, w);
@@ -101,8 +102,10 @@ final class CheckCommand implements Callable<Integer> {
         for (PhysicsJoint j : physics.joints().values()) {
             JointPlan p = j.plan();
             Vec3 a = p.axis();
+            String name = j.name() + JointNames.shadowName(j.name()).map(n -> " (" + n + ")")
+                    .orElse("");
             out.printf(Locale.ROOT, "  %-28s %-6s %s -> %s, axis (%.3f, %.3f, %.3f)%s%n",
-                    j.name(), p.type().xmlName(), p.parentBody(), p.childBody(), a.x(), a.y(),
+                    name, p.type().xmlName(), p.parentBody(), p.childBody(), a.x(), a.y(),
                     a.z(), p.limit().map(l -> String.format(Locale.ROOT, ", limits %.1f .. %.1f",
                             l.lower(), l.upper())).orElse(""));
         }

@@ -16,6 +16,7 @@ import org.graspsim.core.InputException;
 import org.graspsim.record.LogChannels;
 import org.graspsim.record.LogReader;
 import org.graspsim.record.LogStep;
+import org.graspsim.world.JointNames;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -62,7 +63,9 @@ final class LogCommand implements Runnable {
             out.printf(Locale.ROOT, "contact points recorded: %d%n", contacts[0]);
             out.println("channels:");
             for (String name : channelNames(s.channels())) {
-                out.println("  " + name);
+                // a joint's channels also by its robot (Shadow) name, which --channels accepts
+                out.println("  " + name + JointNames.channelAlias(name)
+                        .map(a -> "  (" + a + ")").orElse(""));
             }
             return Main.OK;
         }
@@ -73,7 +76,9 @@ final class LogCommand implements Runnable {
             description = {"Exports chosen channels as CSV (one row per step, the first column the"
                     + " time in s).", "Channels: BODY.x .y .z (cm) .qw .qx .qy .qz .vx .vy .vz"
                     + " (cm/s) .wx .wy .wz (rad/s); SENSOR (or SENSOR[i] for an array);"
-                    + " CONTROLLER.setpoint .output .enabled; '*' matches any text;"
+                    + " CONTROLLER.setpoint .output .enabled; '*' matches any text; a joint's"
+                    + " channels also by its robot (Shadow) name: FFJ3angle, or FFJ3 for all"
+                    + " of them;"
                     + " 'graspsim log info' lists them."})
     static final class Csv implements Callable<Integer> {
         @Parameters(index = "0", paramLabel = "LOG.xml")
@@ -97,8 +102,7 @@ final class LogCommand implements Runnable {
             List<String> all = channelNames(head.channels());
             List<String> chosen = new ArrayList<>();
             for (String c : channels) {
-                Pattern p = Pattern.compile(Pattern.quote(c.trim()).replace("*", "\\E.*\\Q"));
-                List<String> hits = all.stream().filter(n -> p.matcher(n).matches()).toList();
+                List<String> hits = matching(all, c.trim());
                 if (hits.isEmpty()) {
                     throw new InputException("log " + log + " has no channel '" + c
                             + "'; 'graspsim log info " + log + "' lists them");
@@ -130,6 +134,24 @@ final class LogCommand implements Runnable {
             spec.commandLine().getOut().printf(Locale.ROOT, "%d rows of %d channels written to"
                     + " %s%n", rows[0], chosen.size(), out);
             return Main.OK;
+        }
+
+        /**
+         * The channels a name or pattern selects: by channel name, or by the robot-name alias of
+         * a joint's channels ({@code FFJ3angle}, {@code FFJ3*}); a bare joint name
+         * ({@code FFJ3}) selects all of that joint's channels (angle, controller).
+         */
+        static List<String> matching(List<String> all, String c) {
+            Pattern p = Pattern.compile(Pattern.quote(c).replace("*", "\\E.*\\Q"));
+            List<String> hits = all.stream().filter(n -> p.matcher(n).matches()).toList();
+            if (!hits.isEmpty()) {
+                return hits;
+            }
+            Pattern joint = Pattern.compile(Pattern.quote(c).replace("*", "\\E.*\\Q")
+                    + "(?:[a-z.].*)?");
+            return all.stream().filter(n -> JointNames.channelAlias(n)
+                    .filter(a -> (c.contains("*") ? p : joint).matcher(a).matches())
+                    .isPresent()).toList();
         }
 
         private static String quote(String s) {

@@ -6,6 +6,7 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
+import java.util.Optional;
 import javax.xml.stream.XMLOutputFactory;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamWriter;
@@ -20,6 +21,7 @@ import org.graspsim.sim.Simulator;
 import org.graspsim.sim.devices.ControllerBinding;
 import org.graspsim.sim.devices.LiveSensor;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.JointNames;
 import org.graspsim.world.JointType;
 
 /**
@@ -34,7 +36,7 @@ import org.graspsim.world.JointType;
  *     <mesh file="distal.obj" vertices=".." triangles=".." degenerate="0" collision="hull"
  *           auto="true" hullpoints="64" hulltolerance=".." method="solid"/>
  *   </body>
- *   <joint name="hand/ff/J2" type="hinge" parent=".." child=".." angle=".." lower=".." upper=".."/>
+ *   <joint name="hand/ff/J2" shadow="FFJ2" type="hinge" parent=".." child=".." angle=".." lower=".." upper=".."/>
  *   <sensor name="hand/ff/J2angle" type="jointangle" value=".."/>
  *   <controller name="hand/ff/J2pid" setpoint=".." output=".." enabled="true"/>
  * </report>
@@ -186,6 +188,10 @@ public final class StateReport {
         w.writeCharacters("  ");
         w.writeEmptyElement("joint");
         w.writeAttribute("name", j.name());
+        Optional<String> shadow = JointNames.shadowName(j.name());
+        if (shadow.isPresent()) {
+            w.writeAttribute("shadow", shadow.get());
+        }
         w.writeAttribute("type", j.type().xmlName());
         w.writeAttribute("parent", j.parent().name());
         w.writeAttribute("child", j.child().name());

@@ -6,6 +6,7 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Objects;
 import java.util.Optional;
 import java.util.Set;
 import java.util.function.Consumer;
@@ -13,6 +14,7 @@ import org.graspsim.core.InputFileException;
 import org.graspsim.core.Problem;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.Robot;
+import org.graspsim.world.JointNames;
 import org.graspsim.world.Limit;
 
 /**
@@ -39,6 +41,8 @@ public final class ScenarioRunner {
     private final boolean quick;
     private final Consumer<String> progress;
     private final Map<String, Joint> joints = new LinkedHashMap<>();
+    /** a target's joint as the scenario names it (robot name or full path) → its robot name */
+    private final Map<String, String> robotNames = new LinkedHashMap<>();
     private final List<String> bodies = new ArrayList<>();
     private final Marks marks = new Marks();
     private Timeline.Builder timeline;
@@ -92,7 +96,7 @@ public final class ScenarioRunner {
             List<TargetSetting> targets = phase instanceof Phase.Move mv ? mv.targets()
                     : List.of();
             double[] from = targets.stream()
-                    .mapToDouble(t -> joints.get(t.joint()).target().value()).toArray();
+                    .mapToDouble(t -> joints.get(robotName(t)).target().value()).toArray();
             int n = stepsOf(phase.duration(quick));
             if (n == 0) {
                 setTargets(targets, from, 1.0);
@@ -136,10 +140,14 @@ public final class ScenarioRunner {
         return (int) Math.round(seconds / rig.timestep());
     }
 
+    private String robotName(TargetSetting t) {
+        return robotNames.getOrDefault(t.joint(), t.joint());
+    }
+
     private void setTargets(List<TargetSetting> targets, double[] from, double fraction) {
         for (int i = 0; i < targets.size(); i++) {
             TargetSetting t = targets.get(i);
-            joints.get(t.joint()).target().set(from[i] + (t.angle() - from[i]) * fraction);
+            joints.get(robotName(t)).target().set(from[i] + (t.angle() - from[i]) * fraction);
         }
     }
 
@@ -161,7 +169,7 @@ public final class ScenarioRunner {
         Map<String, Double> last = new LinkedHashMap<>();
         for (Phase p : scenario.phases()) {
             if (p instanceof Phase.Move m) {
-                m.targets().forEach(t -> last.put(t.joint(), t.angle()));
+                m.targets().forEach(t -> last.put(robotName(t), t.angle()));
             }
         }
         double worst = 0;
@@ -192,12 +200,21 @@ public final class ScenarioRunner {
             for (TargetSetting t : m.targets()) {
                 Joint j = all.get(t.joint());
                 if (j == null) {
+                    // a full joint path below one of the robot roots: hand/ff/J3 for FFJ3
+                    j = scenario.robotRoots().stream()
+                            .filter(r -> t.joint().startsWith(r + "/"))
+                            .map(r -> all.get(JointNames.robotName(r, t.joint())))
+                            .filter(Objects::nonNull).findFirst().orElse(null);
+                }
+                if (j == null) {
                     problems.add(new Problem(t.where(), "<target> joint=\"" + t.joint()
-                            + "\": the robots " + scenario.robotRoots() + " have no such joint;"
+                            + "\": the robots " + scenario.robotRoots() + " have no such joint"
+                            + " (by robot name or full path);"
                             + " they have " + all.keySet()));
                     continue;
                 }
                 joints.putIfAbsent(j.name(), j);
+                robotNames.put(t.joint(), j.name());
                 Limit l = j.limits();
                 if (t.angle() < l.lower() - 1e-9 || t.angle() > l.upper() + 1e-9) {
                     problems.add(new Problem(t.where(), String.format(Locale.ROOT,

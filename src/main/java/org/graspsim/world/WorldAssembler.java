@@ -46,6 +46,8 @@ public final class WorldAssembler {
     private final Map<ConnectionSpec, Double> initials = new java.util.IdentityHashMap<>();
     /** the world's {@code <pose>} by full joint name; entries are removed when used */
     private final Map<String, InitialPosition> pose = new LinkedHashMap<>();
+    /** {@code <pose>} entries used by a joint's robot name → that joint's full name */
+    private final Map<InitialPosition, String> posedByAlias = new LinkedHashMap<>();
 
     private WorldAssembler(WorldDescription world) {
         this.world = world;
@@ -192,7 +194,16 @@ public final class WorldAssembler {
      * {@code initial}.
      */
     private double initialPosition(Node owner, Node child, ConnectionSpec c) {
-        InitialPosition p = pose.remove(jointName(owner, child, c, null));
+        String full = jointName(owner, child, c, null);
+        InitialPosition p = pose.remove(full);
+        if (p == null) {
+            // the joint's robot (Shadow) name, e.g. FFJ3 for hand/ff/J3
+            Optional<String> alias = JointNames.robotName(full);
+            p = alias.map(pose::remove).orElse(null);
+            if (p != null) {
+                posedByAlias.put(p, full);
+            }
+        }
         return p == null ? c.initial() : p.value();
     }
 
@@ -209,14 +220,29 @@ public final class WorldAssembler {
     }
 
     private void reportUnusedPose() {
+        for (Map.Entry<InitialPosition, String> e : posedByAlias.entrySet()) {
+            String alias = e.getKey().joint();
+            List<String> same = jointsByName.keySet().stream()
+                    .filter(k -> JointNames.robotName(k).filter(alias::equals).isPresent())
+                    .sorted().toList();
+            if (same.size() > 1) {
+                error(e.getKey().where(), "<pose> joint '" + alias + "' is ambiguous: it is the"
+                        + " robot name of " + String.join(", ", same) + "; write the full name");
+            }
+        }
         for (InitialPosition p : pose.values()) {
             String why = jointsByName.containsKey(p.joint())
                     ? "joint '" + p.joint() + "' is made through a childconnector, which places"
                             + " nothing; a start position needs a connection through the base"
                             + " connector"
+                    : jointsByName.keySet().stream().anyMatch(
+                            k -> JointNames.robotName(k).filter(p.joint()::equals).isPresent())
+                    ? "<pose> names joint '" + p.joint() + "' a second time (once by its full,"
+                            + " once by its robot name); give each joint once"
                     : "<pose> names joint '" + p.joint() + "', which the world does not make;"
                             + " write the full name (instance path and joint name, e.g."
-                            + " hand/ff/J3); closest: " + closestJoints(p.joint());
+                            + " hand/ff/J3) or the robot name (e.g. FFJ3); closest: "
+                            + closestJoints(p.joint());
             error(p.where(), why);
         }
     }

@@ -35,6 +35,7 @@ import org.graspsim.sim.devices.LiveSensor;
 import org.graspsim.sim.devices.SimulatedWorld;
 import org.graspsim.sim.devices.SumCoupling;
 import org.graspsim.world.DevicePlan;
+import org.graspsim.world.JointNames;
 import org.graspsim.world.JointType;
 import org.graspsim.world.Limit;
 
@@ -163,10 +164,7 @@ public final class SimulatedRobot implements Robot {
      * @throws IllegalArgumentException if the path is not below the root
      */
     public static String robotName(String root, String path) {
-        if (!path.startsWith(root + "/")) {
-            throw new IllegalArgumentException("'" + path + "' is not below '" + root + "'");
-        }
-        return path.substring(root.length() + 1).replace("/", "").toUpperCase(Locale.ROOT);
+        return JointNames.robotName(root, path);
     }
 
     private static List<Drive> findDrives(SimulatedWorld world, String root, String prefix) {

@@ -113,7 +113,7 @@ public final class WorldReader {
             Optional<Double> target = targetText.flatMap(WorldReader::finite);
             if (name.isEmpty() || name.get().isEmpty() || value.isEmpty()) {
                 if (!j.schemaInvalid()) {
-                    values.error(j.where(), "<joint> in <pose> needs name=\"full/joint/name\""
+                    values.error(j.where(), "<joint> in <pose> needs name=\"full/joint/name\" (or the robot name, e.g. FFJ3)"
                             + " and a finite initial=\"degrees or cm\"");
                 }
                 continue;
