@@ -29,7 +29,7 @@ public final class WorldAssembler {
     private static final int MAX_DEPTH = 64;
     private static final Set<String> SENSOR_TYPES =
             Set.of("jointangle", "jointvelocity", "sliderposition", "tactile", "tactilearray");
-    private static final Set<String> ACTUATOR_TYPES = Set.of("dynamicmotor", "kinematicmotor");
+    private static final Set<String> ACTUATOR_TYPES = Set.of("dynamicmotor", "kinematicmotor", "muscle");
     private static final Set<String> CONTROLLER_TYPES = Set.of("pid");
     private static final Set<String> COUPLING_TYPES = Set.of("ratio", "sum");
     private static final List<String> JOINT_REFS =
@@ -604,7 +604,7 @@ public final class WorldAssembler {
         for (Map.Entry<String, String> e : jointRefs.entrySet()) {
             JointType t = jointsByName.get(e.getValue()).type;
             boolean ok = switch (d.type()) {
-                case "jointangle", "jointvelocity", "dynamicmotor", "ratio", "sum" ->
+                case "jointangle", "jointvelocity", "dynamicmotor", "muscle", "ratio", "sum" ->
                         t == JointType.HINGE;
                 case "sliderposition" -> t == JointType.SLIDER;
                 case "kinematicmotor" -> t == JointType.HINGE || t == JointType.SLIDER;

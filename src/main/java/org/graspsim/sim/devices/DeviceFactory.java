@@ -6,6 +6,9 @@ import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import org.graspsim.control.DynamicMotorModel;
+import org.graspsim.control.muscle.AntagonisticPair;
+import org.graspsim.control.muscle.McKibbenMuscle;
+import org.graspsim.control.muscle.ValveFlow;
 import org.graspsim.control.J0Split;
 import org.graspsim.control.JointCoupling;
 import org.graspsim.control.PidController;
@@ -202,6 +205,9 @@ final class DeviceFactory {
 
     private Optional<Actuator> actuator(DevicePlan d, Params p) {
         PhysicsJoint j = theJoint(d, p);
+        if (d.spec().type().equals("muscle")) {
+            return muscle(d, p, j);
+        }
         if (d.spec().type().equals("dynamicmotor")) {
             double torque = p.required("maxtorque", "the motor's maximum torque in N·m");
             double velocity = p.number("maxvelocity", Double.POSITIVE_INFINITY);
@@ -234,6 +240,50 @@ final class DeviceFactory {
                 : j.position();
         return Optional.of(new KinematicMotor(d.name(), j,
                 new TrapezoidalProfile(vmax, amax, start)));
+    }
+
+    /**
+     * A muscle pair: parameters in the world's units (mm, degrees, bar, cm³), documented with
+     * their defaults and sources in docs/world-format.md, converted to SI here.
+     */
+    private Optional<Actuator> muscle(DevicePlan d, Params p, PhysicsJoint j) {
+        double radius = p.ranged("radius", 3, 0.5, 50, " mm");
+        double length = p.ranged("length", 100, 5, 1000, " mm");
+        double braid = p.ranged("braidangle", 20, 5, 54, " deg");
+        double k = p.ranged("endcorrection", 1, 1, 3, "");
+        double pulley = p.ranged("pulley", 5, 0.5, 100, " mm");
+        double pretension = p.ranged("pretension", 0.05, 0, 0.3, "");
+        double supply = p.ranged("supply", 3, 0.1, 10, " bar");
+        double common = p.ranged("common", 1.5, 0, 10, " bar");
+        double orifice = p.ranged("orifice", 0.5, 0.01, 10, " mm");
+        double discharge = p.ranged("discharge", 0.8, 0.01, 1, "");
+        double critical = p.ranged("criticalratio", 0.528, 0.01, 0.99, "");
+        double dead = p.ranged("deadvolume", 2, 0, 1000, " cm³");
+        double polytropic = p.ranged("polytropic", 1.2, 1, 1.4, "");
+        double gain = p.ranged("valvegain", 5, 0.01, 1000, " per bar");
+        double damping = p.ranged("damping", 0, 0, 100, " N·m·s/rad");
+        double friction = p.ranged("friction", 0, 0, 100, " N·m");
+        // the middle of the joint's range, degrees
+        double mid = j == null ? 0 : j.plan().limit()
+                .map(l -> (l.lower() + l.upper()) / 2).orElse(0.0);
+        double neutral = p.number("neutral", mid);
+        double sum = radius + length + braid + k + pulley + pretension + supply + common + orifice
+                + discharge + critical + dead + polytropic + gain + damping + friction + neutral;
+        if (j == null || Double.isNaN(sum)) {
+            return Optional.empty();
+        }
+        try {
+            McKibbenMuscle muscle = new McKibbenMuscle(radius / 1000, length / 1000,
+                    Math.toRadians(braid), k);
+            MuscleActuator.MuscleSettings s = new MuscleActuator.MuscleSettings(
+                    new AntagonisticPair(muscle, pulley / 1000, pretension), Math.toRadians(neutral),
+                    new ValveFlow(orifice / 1000, discharge, critical), supply * 1e5, common * 1e5,
+                    gain / 1e5, dead * 1e-6, polytropic, 293.15, damping, friction);
+            return Optional.of(new MuscleActuator(d.name(), j, s));
+        } catch (IllegalArgumentException e) {
+            p.error("muscle '" + d.spec().name() + "': " + e.getMessage());
+            return Optional.empty();
+        }
     }
 
     // ---- controllers -------------------------------------------------------------------------
