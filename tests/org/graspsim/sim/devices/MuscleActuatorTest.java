@@ -23,10 +23,6 @@ class MuscleActuatorTest {
         Files.writeString(f, """
                 <world>
                   <config><gravity>%s</gravity><timestep>0.002</timestep><iterations>40</iterations></config>
-                  <prototype name="base" static="true">
-                    <geometry type="box"><size>1 1 1</size></geometry>
-                    <connector type="hinge" name="c0"><limit>0 90</limit></connector>
-                  </prototype>
                   <prototype name="link">
                     <geometry type="box"><size>4.5 1 1</size><mass>29</mass><position>2.75 0 0</position></geometry>
                     <baseconnector type="hinge"/>
@@ -34,8 +30,12 @@ class MuscleActuatorTest {
                     <actuator type="muscle" name="muscles" connector="base">%s</actuator>
                     %s
                   </prototype>
-                  <instance name="base" prototype="base"><position>0 20 0</position></instance>
-                  <instance name="link" prototype="link"><connectTo initial="%s">base</connectTo></instance>
+                  <prototype name="finger" static="true">
+                    <geometry type="box"><size>1 1 1</size></geometry>
+                    <connector type="hinge" name="c0"><limit>0 90</limit></connector>
+                    <instance name="link" prototype="link"><connectTo name="J2" initial="%s"/></instance>
+                  </prototype>
+                  <instance name="hand" prototype="finger"><position>0 20 0</position></instance>
                 </world>
                 """.formatted(gravity, muscle, pid, initial));
         return SimulatedWorld.load(f);
@@ -52,7 +52,7 @@ class MuscleActuatorTest {
         // gravity torque at 30 deg (0.029 kg · 9.81 m/s² · 0.0275 m · cos 30° = 0.0068 N·m)
         SimulatedWorld w = finger("0 -981 0", 30, "<friction>0.01</friction>"
                 + "<damping>0.004</damping>", PID);
-        var angle = w.devices().sensor("link/angle").orElseThrow();
+        var angle = w.devices().sensor("hand/link/angle").orElseThrow();
         double worst = 0;
         for (int i = 0; i < 5000; i++) {
             w.simulator().step(0.002);
@@ -66,8 +66,8 @@ class MuscleActuatorTest {
         // no gravity, no friction, no controller: a fixed pressure difference moves the joint
         // to the angle at which R [F(P_f, e_f) - F(P_e, e_e)] = 0 (reference/muscles.md)
         SimulatedWorld w = finger("0 0 0", 30, "<damping>0.004</damping>", "");
-        var angle = w.devices().sensor("link/angle").orElseThrow();
-        MuscleActuator m = (MuscleActuator) w.devices().actuators().get("link/muscles");
+        var angle = w.devices().sensor("hand/link/angle").orElseThrow();
+        MuscleActuator m = (MuscleActuator) w.devices().actuators().get("hand/link/muscles");
         w.simulator().step(1.0);
         assertEquals(30, angle.value(), 1e-3, "the start pressures hold the start angle");
         m.setCommand(0.02);
@@ -97,12 +97,12 @@ class MuscleActuatorTest {
         // started at rest; the data are the next 4 s
         SimulatedWorld w = finger("0 -981 0", 30, "<friction>0.01</friction>"
                 + "<damping>0.004</damping>", PID);
-        var angle = w.devices().sensor("link/angle").orElseThrow();
-        MuscleActuator m = (MuscleActuator) w.devices().actuators().get("link/muscles");
+        var angle = w.devices().sensor("hand/link/angle").orElseThrow();
+        MuscleActuator m = (MuscleActuator) w.devices().actuators().get("hand/link/muscles");
         w.simulator().step(3.0);
         double start = angle.value();
         double flexorAtStep = m.flexorPressureMbar();
-        w.devices().controllers().get("link/pid").controller().setSetpoint(35);
+        w.devices().controllers().get("hand/link/pid").controller().setSetpoint(35);
         double moved = Double.NaN;
         double riseAtMove = Double.NaN;
         double settled = Double.NaN;
@@ -129,5 +129,28 @@ class MuscleActuatorTest {
         assertTrue(settled > 0 && settled < 4, "within 2 deg and staying: " + settled + " s");
         assertEquals(35, angle.value(), 0.5, "at the end of the 4 s");
         assertTrue(peak - 35 < 1, "overshoot " + (peak - 35));
+    }
+
+    @Test
+    void theRobotInterfaceReportsThePressuresLikeTheRealHand() throws IOException {
+        SimulatedWorld w = finger("0 -981 0", 30, "<friction>0.01</friction>"
+                + "<damping>0.004</damping>", PID);
+        org.graspsim.robot.sim.SimulatedRobot r =
+                org.graspsim.robot.sim.SimulatedRobot.attach(w, "hand");
+        MuscleActuator m = (MuscleActuator) w.devices().actuators().get("hand/link/muscles");
+        org.graspsim.robot.Joint j = r.requireJoint("J2");
+        j.target().set(35);
+        w.simulator().step(0.5);
+        var flexor = j.flexorPressure().orElseThrow();
+        var extensor = j.extensorPressure().orElseThrow();
+        assertEquals("mbar", flexor.unit());
+        // the robot publishes its snapshot at the step's user hook, before the control phase
+        // moves the valves once more: within one step's pressure change
+        assertEquals(m.flexorPressureMbar(), flexor.value(), 1);
+        assertEquals(m.extensorPressureMbar(), extensor.value(), 1);
+        assertTrue(flexor.value() > extensor.value(), "flexing: " + flexor.value() + " > "
+                + extensor.value() + " mbar");
+        assertTrue(flexor.value() > 1000 && flexor.value() < 3000, "about the 1.5 bar common"
+                + " pressure of a 3 bar supply: " + flexor.value());
     }
 }

@@ -32,6 +32,7 @@ import org.graspsim.sim.devices.Actuator;
 import org.graspsim.sim.devices.ControllerBinding;
 import org.graspsim.sim.devices.Coupling;
 import org.graspsim.sim.devices.LiveSensor;
+import org.graspsim.sim.devices.MuscleActuator;
 import org.graspsim.sim.devices.SimulatedWorld;
 import org.graspsim.sim.devices.SumCoupling;
 import org.graspsim.world.DevicePlan;
@@ -61,8 +62,9 @@ import org.graspsim.world.Limit;
  * value per joint wins, then controller settings in the order given) and publishes an immutable
  * snapshot of every value; other threads read only that snapshot. Create the robot before the
  * simulation thread starts stepping. Angles are the hinges' angles from the two bodies' frames
- * (thesis 4.4.1), in degrees (a slider's position in cm). Not available here (thesis 4.6): the
- * deadband and the muscle pressures.
+ * (thesis 4.4.1), in degrees (a slider's position in cm). Muscle pressures exist for joints whose
+ * controller drives a {@code muscle} actuator (gauge, mbar); not available here (thesis 4.6): the
+ * deadband, and pressures of motor-driven joints.
  */
 public final class SimulatedRobot implements Robot {
     /** How long {@link #sleep} tolerates a simulation that does not advance, by default. */
@@ -76,7 +78,7 @@ public final class SimulatedRobot implements Robot {
 
     /** The values of one step; arrays never change after publication. */
     private record Snapshot(double time, double[] angles, double[] targets, boolean[] enabled,
-            PidFactors[] pid, double[] tactile) {}
+            PidFactors[] pid, double[] tactile, double[] flexor, double[] extensor) {}
 
     private final String root;
     private final String description;
@@ -313,7 +315,21 @@ public final class SimulatedRobot implements Robot {
         for (int i = 0; i < tactile.length; i++) {
             tactile[i] = tactileDevices.get(i).value();
         }
-        return new Snapshot(time, angles, targets, enabled, pid, tactile);
+        double[] flexor = new double[n];
+        double[] extensor = new double[n];
+        for (int i = 0; i < n; i++) {
+            MuscleActuator m = muscle(drives.get(i));
+            if (m != null) {
+                flexor[i] = m.flexorPressureMbar();
+                extensor[i] = m.extensorPressureMbar();
+            }
+        }
+        return new Snapshot(time, angles, targets, enabled, pid, tactile, flexor, extensor);
+    }
+
+    /** The muscle pair a joint's controller drives, or null for a motor-driven joint. */
+    private static MuscleActuator muscle(Drive d) {
+        return d.kind() == Kind.PID && d.binding().target() instanceof MuscleActuator m ? m : null;
     }
 
     private static double jointValue(PhysicsJoint j) {
@@ -393,8 +409,19 @@ public final class SimulatedRobot implements Robot {
                 new BasicTarget(d.name() + " target", targetSource, unit,
                         () -> snapshot.targets()[index],
                         degrees -> mailbox.postTarget(index, degrees)),
-                Optional.empty(), Optional.empty(),
+                pressure(d, index, "flexor", true), pressure(d, index, "extensor", false),
                 d.kind() == Kind.PID ? Optional.of(new SimController(index)) : Optional.empty());
+    }
+
+    /** A muscle-driven joint's pressure sensor (gauge, mbar, as the real hand reports it). */
+    private Optional<Sensor> pressure(Drive d, int index, String which, boolean flexor) {
+        MuscleActuator m = muscle(d);
+        if (m == null) {
+            return Optional.empty();
+        }
+        return Optional.of(new BasicSensor(d.name() + " " + which + " pressure",
+                m.name() + " " + which, "mbar",
+                () -> flexor ? snapshot.flexor()[index] : snapshot.extensor()[index]));
     }
 
     private final class SimController implements JointController {
