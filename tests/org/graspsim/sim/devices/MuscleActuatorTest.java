@@ -139,6 +139,8 @@ class MuscleActuatorTest {
                 org.graspsim.robot.sim.SimulatedRobot.attach(w, "hand");
         MuscleActuator m = (MuscleActuator) w.devices().actuators().get("hand/link/muscles");
         org.graspsim.robot.Joint j = r.requireJoint("J2");
+        double flexorAtRest = m.flexorPressureMbar();
+        double extensorAtRest = m.extensorPressureMbar();
         j.target().set(35);
         w.simulator().step(0.5);
         var flexor = j.flexorPressure().orElseThrow();
@@ -148,8 +150,9 @@ class MuscleActuatorTest {
         // moves the valves once more: within one step's pressure change
         assertEquals(m.flexorPressureMbar(), flexor.value(), 1);
         assertEquals(m.extensorPressureMbar(), extensor.value(), 1);
-        assertTrue(flexor.value() > extensor.value(), "flexing: " + flexor.value() + " > "
-                + extensor.value() + " mbar");
+        assertTrue(flexor.value() > flexorAtRest + 10 && extensor.value() < extensorAtRest - 10,
+                "flexing fills the flexor and empties the extensor: " + flexorAtRest + " -> "
+                        + flexor.value() + ", " + extensorAtRest + " -> " + extensor.value());
         assertTrue(flexor.value() > 1000 && flexor.value() < 3000, "about the 1.5 bar common"
                 + " pressure of a 3 bar supply: " + flexor.value());
     }
