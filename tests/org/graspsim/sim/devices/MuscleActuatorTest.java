@@ -156,4 +156,22 @@ class MuscleActuatorTest {
         assertTrue(flexor.value() > 1000 && flexor.value() < 3000, "about the 1.5 bar common"
                 + " pressure of a 3 bar supply: " + flexor.value());
     }
+
+    @Test
+    void aSnapshotContinuesBitIdentically() throws IOException {
+        SimulatedWorld w = finger("0 -981 0", 30, "<friction>0.01</friction>"
+                + "<damping>0.004</damping>", PID);
+        var angle = w.devices().sensor("hand/link/angle").orElseThrow();
+        w.devices().controllers().get("hand/link/pid").controller().setSetpoint(35);
+        w.simulator().step(0.5);
+        org.graspsim.record.StateSnapshot s = org.graspsim.record.StateSnapshot.capture(w, "w");
+        w.simulator().step(0.5);
+        double first = angle.value();
+        MuscleActuator m = (MuscleActuator) w.devices().actuators().get("hand/link/muscles");
+        double firstPressure = m.flexorPressureMbar();
+        s.restore(w, dir.resolve("snapshot"));
+        w.simulator().step(0.5);
+        assertEquals(first, angle.value(), 0, "the angle, bit for bit");
+        assertEquals(firstPressure, m.flexorPressureMbar(), 0, "the pressure, bit for bit");
+    }
 }
