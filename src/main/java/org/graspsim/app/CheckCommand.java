@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.graspsim.world.WorldLoader;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.physics.PhysicsBody;
 import org.graspsim.physics.PhysicsJoint;
@@ -38,7 +39,7 @@ final class CheckCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         long start = System.nanoTime();
-        AssembledWorld w = WorldArgument.load(world);
+        AssembledWorld w = WorldLoader.load(world);
         SimulatedWorld sw = SimulatedWorld.of(w);
         PhysicsWorld physics = sw.physics();
         double seconds = (System.nanoTime() - start) / 1e9;

@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
+import org.graspsim.world.WorldLoader;
 import org.graspsim.sim.RunnerSettings;
 import org.graspsim.sim.SimulationRunner;
 import org.graspsim.sim.devices.SimulatedWorld;
@@ -68,7 +69,7 @@ final class GuiCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         int[] wh = WindowSize.parse(size, spec.commandLine(), "--size");
         List<GuiCompanion> companions = companions();
-        AssembledWorld w = WorldArgument.load(world);
+        AssembledWorld w = WorldLoader.load(world);
         SimulatedWorld sw = SimulatedWorld.of(w);
         RunnerSettings settings = RunnerSettings.realTimeRunning();
         String name = world.getFileName() == null ? world.toString()

@@ -5,6 +5,7 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.concurrent.atomic.AtomicReference;
+import org.graspsim.world.WorldLoader;
 import org.graspsim.core.InputException;
 import org.graspsim.robot.Robot;
 import org.graspsim.robot.Robots;
@@ -85,7 +86,7 @@ final class PanelCommand implements java.util.concurrent.Callable<Integer> {
     }
 
     private int simulated() throws InterruptedException {
-        SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
+        SimulatedWorld sw = SimulatedWorld.of(WorldLoader.load(world));
         String name = world.getFileName() == null ? world.toString()
                 : world.getFileName().toString();
         SimulatedRobot robot = SimulatedRobot.attach(sw, root);

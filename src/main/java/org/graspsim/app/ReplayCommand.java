@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.graspsim.world.WorldLoader;
 import org.graspsim.core.InputException;
 import org.graspsim.record.LogReader;
 import org.graspsim.record.LogReplay;
@@ -83,7 +84,7 @@ final class ReplayCommand implements Callable<Integer> {
         if (head.steps() == 0) {
             throw new InputException(log + ": the log holds no complete step: nothing to show");
         }
-        AssembledWorld w = WorldArgument.load(worldFile(head));
+        AssembledWorld w = WorldLoader.load(worldFile(head));
         LogScenes scenes = LogScenes.read(log, w);
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "replaying %s: %d steps, %.3f .. %.3f s%s%s%n", log,
@@ -106,7 +107,7 @@ final class ReplayCommand implements Callable<Integer> {
         Robots.Setup setup = Robots.Setup.defaults().withRoot(root);
         SimulatedWorld sw = null;
         if (robot.equals("sim")) {
-            sw = SimulatedWorld.of(WorldArgument.load(worldFile(LogReader.read(log, s -> { }))));
+            sw = SimulatedWorld.of(WorldLoader.load(worldFile(LogReader.read(log, s -> { }))));
             setup = setup.withWorld(sw);
         }
         try (Robot r = Robots.open(robot, setup)) {

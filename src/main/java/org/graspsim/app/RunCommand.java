@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.graspsim.world.WorldLoader;
 import org.graspsim.record.Recorder;
 import org.graspsim.record.StateFile;
 import org.graspsim.record.StateSnapshot;
@@ -73,7 +74,7 @@ final class RunCommand implements Callable<Integer> {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(),
                     "--iterations must be in 1..1000, was " + iterations);
         }
-        SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
+        SimulatedWorld sw = SimulatedWorld.of(WorldLoader.load(world));
         Simulator sim = sw.simulator();
         if (loadState != null) {
             for (String inexact : StateFile.read(loadState).restore(sw, loadState)) {

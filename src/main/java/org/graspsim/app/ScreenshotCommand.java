@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.Callable;
+import org.graspsim.world.WorldLoader;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.sim.SceneSnapshot;
 import org.graspsim.sim.Simulator;
@@ -71,7 +72,7 @@ final class ScreenshotCommand implements Callable<Integer> {
         }
         int[] wh = WindowSize.parse(size, spec.commandLine(), "--size");
         Optional<Camera> explicit = camera == null ? Optional.empty() : Optional.of(parseCamera());
-        AssembledWorld w = WorldArgument.load(world);
+        AssembledWorld w = WorldLoader.load(world);
         SimulatedWorld sw = SimulatedWorld.of(w);
         Simulator sim = sw.simulator();
         sim.step(time);

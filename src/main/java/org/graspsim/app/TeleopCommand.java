@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
+import org.graspsim.world.WorldLoader;
 import org.graspsim.core.InputException;
 import org.graspsim.hw.glove.CyberGlove;
 import org.graspsim.robot.Joint;
@@ -84,7 +85,7 @@ final class TeleopCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         checkArguments();
-        SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
+        SimulatedWorld sw = SimulatedWorld.of(WorldLoader.load(world));
         SimulatedRobot robot = SimulatedRobot.attach(sw, root);
         TargetMapping mapping = calibrate == null ? loadMapping() : null;
         PrintWriter out = spec.commandLine().getOut();
