@@ -71,6 +71,31 @@ class CommandLineTest {
     }
 
     @Test
+    void checkPrintsTheDeepestInitialOverlapOfAnyTwoBodies() throws IOException {
+        Path w = write("w.xml", """
+                <world>
+                  <prototype name="box">
+                    <geometry type="box"><size>2 2 2</size><mass>10</mass></geometry>
+                  </prototype>
+                  <instance name="a" prototype="box"><position>0 10 0</position></instance>
+                  <instance name="b" prototype="box"><position>1.5 10 0</position></instance>
+                  <instance name="c" prototype="box"><position>10 10 0</position></instance>
+                </world>
+                """);
+        Result r = run("check", w.toString());
+        assertEquals(0, r.code(), r.err());
+        // a and b overlap by 0.5 cm along x; c touches nothing
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile(
+                "deepest initial overlap: ([0-9.]+) mm between (\\S+) and (\\S+)")
+                .matcher(r.out());
+        assertTrue(m.find(), r.out());
+        assertEquals(5.0, Double.parseDouble(m.group(1)), 0.1, r.out());
+        assertEquals(java.util.Set.of("a", "b"), java.util.Set.of(m.group(2), m.group(3)));
+        Result none = run("check", write("p.xml", PENDULUM).toString());
+        assertTrue(none.out().contains("deepest initial overlap: none"), none.out());
+    }
+
+    @Test
     void runWritesTheDocumentedReport() throws Exception {
         Path w = write("w.xml", PENDULUM);
         Path report = dir.resolve("r.xml");

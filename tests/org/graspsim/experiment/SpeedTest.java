@@ -51,7 +51,17 @@ class SpeedTest {
         assertPng(dir.resolve("speed-vs-timestep.png"));
         assertPng(dir.resolve("speed-vs-iterations.png"));
         assertEquals("steps_per_second,iterations,real_time_factor,"
-                + "computed_steps_per_wall_second,contact_points",
+                + "computed_steps_per_wall_second,hand_contact_points,other_contact_points",
                 Files.readAllLines(dir.resolve("speed-free.csv")).get(0));
+        // the free half: the fingers move and touch nothing; the objects lie on the table
+        String thesis = "500 steps/s, 80 iterations";
+        assertEquals(0, row(rows, "hand_contact_points_free", thesis).number());
+        assertTrue(row(rows, "other_contact_points_free", thesis).number() > 0);
+        if (contactWorld) {
+            // fig. 7.2: the five fingers touch the object (4 points a finger in the thesis)
+            ResultsFiles.Row hand = row(rows, "hand_contact_points_contact", thesis);
+            assertEquals(20, Double.parseDouble(hand.thesisValue()));
+            assertTrue(hand.number() >= 5, "" + hand);
+        }
     }
 }

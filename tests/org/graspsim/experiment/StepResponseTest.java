@@ -28,6 +28,20 @@ class StepResponseTest {
         assertEquals(0, c.finalJ1MinusJ2(), 1e-9, "J1 gets the same target as J2");
         assertEquals(0.002, c.deadTime(0.05), 1e-9, "the mock moves at the first step");
         assertEquals(35, c.j2()[c.j2().length - 1], 1e-3);
+        // first order: from 10 % to 90 % takes tau ln 9
+        assertEquals(0.1 * Math.log(9), c.riseTime(), 0.002);
+    }
+
+    @Test
+    void theRiseTimeIsInterpolatedBetweenSamples() {
+        // 10 % (30.5 deg) is crossed a quarter into the first interval (0.05 s), 90 % (34.5 deg)
+        // half into the third (0.5 s)
+        StepResponse.Curve ramp = new StepResponse.Curve(new double[] {0, 0.2, 0.4, 0.6},
+                new double[] {30, 32, 34, 35}, new double[] {30, 32, 34, 35}, 30, 35);
+        assertEquals(0.45, ramp.riseTime(), 1e-9);
+        StepResponse.Curve never = new StepResponse.Curve(new double[] {0, 1},
+                new double[] {30, 33}, new double[] {30, 33}, 30, 35);
+        assertTrue(Double.isNaN(never.riseTime()));
     }
 
     @Test
@@ -50,13 +64,31 @@ class StepResponseTest {
             ResultsFiles.Row r = row(rows, "settling_time_2deg", step);
             assertEquals("step-response", r.experiment());
             assertEquals("s", r.unit());
-            assertEquals(2.0, Double.parseDouble(r.thesisValue()));
+            assertEquals(2.0, Double.parseDouble(r.thesisValue()), "the real hand's 2 s");
             assertEquals("pass", r.pass());
             assertTrue(r.number() > 0 && r.number() < 2, r.toString());
-            assertEquals("", row(rows, "overshoot", step).pass(), "no criterion");
+            assertEquals(r.number() / 2.0, row(rows, "settling_time_vs_real_hand", step)
+                    .number(), 1e-9);
+            assertEquals(r.number() / 0.2, row(rows, "settling_time_vs_specification", step)
+                    .number(), 1e-9);
+            ResultsFiles.Row overshoot = row(rows, "overshoot", step);
+            assertEquals("pass", overshoot.pass());
+            assertTrue(overshoot.number() >= 0 && overshoot.number() < 2, "" + overshoot);
+            ResultsFiles.Row rise = row(rows, "rise_time_10_90", step);
+            assertEquals("", rise.pass(), "reported beside the documented speed: " + rise);
+            assertTrue(rise.number() > 0 && rise.number() < 1.5,
+                    "within the recording: " + rise);
+            assertEquals(Double.parseDouble(rise.thesisValue()) / rise.number(),
+                    row(rows, "rise_speed_vs_documented", step).number(), 1e-9);
         }
+        // the big step is limited by the joint speed (finger.xml: 115 deg/s, about the
+        // documented 2 rad/s): its rise is 0.8 x 65 deg at that speed, within 3 %
+        ResultsFiles.Row big = row(rows, "rise_time_10_90", "MFJ2 10->75 deg");
+        assertEquals(0.8 * 65 / Math.toDegrees(2), Double.parseDouble(big.thesisValue()), 1e-9);
+        assertEquals(1, row(rows, "rise_speed_vs_documented", "MFJ2 10->75 deg").number(), 0.03);
         String md = Files.readString(dir.resolve("report.md"));
         assertTrue(md.contains("**Verdict: PASS**"), md);
+        assertTrue(md.contains("PI controllers"), md);
         assertTrue(md.contains("| settling_time_2deg | MFJ2 30->35 deg |"), md);
         assertTrue(md.contains("2.000 s"), "the thesis's 2 s beside graspsim's: " + md);
         assertTrue(md.contains("fig. 7.10") && md.contains("7.13"), md);

@@ -46,11 +46,25 @@ final class CheckCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "world %s is valid: %d bodies, %d joints, %d devices"
                 + " (loaded and built in %.3f s)%n", world, physics.bodies().size(),
                 physics.joints().size(), w.devices().size(), seconds);
+        out.println(overlap(physics));
         if (report != null) {
             StateReport.write(sw, world.toString(), report);
             out.println("report written to " + report);
         }
         return Main.OK;
+    }
+
+    /**
+     * The line about the deepest initial overlap of any two bodies.
+     *
+     * @param physics the world at load
+     * @return e.g. "deepest initial overlap: 1.234 mm between hand/ff/distal and object"
+     */
+    static String overlap(PhysicsWorld physics) {
+        return physics.deepestOverlap().map(c -> String.format(Locale.ROOT,
+                "deepest initial overlap: %.3f mm between %s and %s", -c.distance() * 10,
+                c.bodyA(), c.bodyB())).orElse("deepest initial overlap: none (no two bodies"
+                        + " overlap at load)");
     }
 
     static void print(PrintWriter out, AssembledWorld w, PhysicsWorld physics) {

@@ -1,5 +1,11 @@
 package org.graspsim.experiment;
 
+import org.graspsim.core.InputException;
+import org.graspsim.world.AssembledWorld;
+import org.graspsim.world.DevicePlan;
+import org.graspsim.world.DeviceSpec;
+import org.graspsim.world.WorldLoader;
+
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -22,7 +28,53 @@ final class ArmSwing {
     /** The swing's amplitude, deg. */
     static final double AMPLITUDE = 10;
 
+    /** The kinematic motor of S2 in the world. */
+    static final String S2_MOTOR = "arm/S2motor";
+
     private ArmSwing() {}
+
+    /**
+     * Loads a world with S2's kinematic motor given another maximum acceleration.
+     *
+     * @param file the world file
+     * @param settings the steps per second and iterations
+     * @param amax deg/s² (&gt; 0)
+     * @return the world at time 0
+     */
+    private static SimulatedWorld withAcceleration(Path file, SimSettings settings,
+            double amax) {
+        if (!java.nio.file.Files.isRegularFile(file)) {
+            throw new InputException(file + ": no such world file");
+        }
+        AssembledWorld a = WorldLoader.load(file);
+        List<DevicePlan> devices = new ArrayList<>();
+        boolean found = false;
+        for (DevicePlan d : a.devices()) {
+            if (d.name().equals(S2_MOTOR) && d.spec().param("maxacceleration").isPresent()) {
+                found = true;
+                List<DeviceSpec.Param> params = new ArrayList<>();
+                for (DeviceSpec.Param p : d.spec().params()) {
+                    params.add(p.name().equals("maxacceleration") ? new DeviceSpec.Param(
+                            p.name(), Double.toString(amax), p.attributes(), p.children(),
+                            p.where()) : p);
+                }
+                DeviceSpec spec = new DeviceSpec(d.spec().kind(), d.spec().type(),
+                        d.spec().name(), d.spec().refs(), params, d.spec().where());
+                d = new DevicePlan(d.name(), spec, d.owner(), d.body(), d.joints(),
+                        d.devices());
+            }
+            devices.add(d);
+        }
+        if (!found) {
+            throw new InputException(file + ": the arm-swing experiment varies the maximum"
+                    + " acceleration of the kinematic motor '" + S2_MOTOR + "', which the world"
+                    + " does not have");
+        }
+        SimulatedWorld w = SimulatedWorld.of(new AssembledWorld(a.description(), a.bodies(),
+                a.joints(), devices));
+        settings.apply(w);
+        return w;
+    }
 
     /**
      * The result of one run.
@@ -69,7 +121,22 @@ final class ArmSwing {
      * @return the trace
      */
     static Trace run(Path world, SimSettings settings) {
-        SimulatedWorld w = settings.load(world);
+        return run(world, settings, Double.NaN);
+    }
+
+    /**
+     * Runs one swing in a fresh world with another maximum acceleration for S2.
+     *
+     * @param world the world file (as for {@link #run(Path, SimSettings)})
+     * @param settings the steps per second and iterations
+     * @param s2Acceleration S2's maximum acceleration, deg/s²; NaN keeps the world's
+     * @return the trace
+     * @throws org.graspsim.core.InputException if the world has no kinematic motor
+     *     {@link #S2_MOTOR} while an acceleration is given
+     */
+    static Trace run(Path world, SimSettings settings, double s2Acceleration) {
+        SimulatedWorld w = Double.isNaN(s2Acceleration) ? settings.load(world)
+                : withAcceleration(world, settings, s2Acceleration);
         SimulatedRobot arm = SimulatedRobot.attach(w, "arm");
         SimulatedRobot hand = SimulatedRobot.attach(w, "hand");
         Joint s2 = arm.requireJoint("S2");

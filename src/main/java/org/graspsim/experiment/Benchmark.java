@@ -61,12 +61,15 @@ public final class Benchmark {
      */
     public List<Metric> run() {
         List<Metric> out = new ArrayList<>();
-        Speed free = speed(settings.freeWorld());
+        Speed free = speed(settings.freeWorld(), true);
         out.add(new Metric("steps_per_second_free", free.stepsPerSecond, "1/s",
-                settings.freeWorld().toString()));
-        Speed contact = speed(settings.contactWorld());
+                settings.freeWorld() + ", FFJ3-LFJ3 moving (30 + 30 sin(pi t) deg), "
+                        + free.contacts.hand() + " hand contact points, "
+                        + free.contacts.other() + " others"));
+        Speed contact = speed(settings.contactWorld(), false);
         out.add(new Metric("steps_per_second_contact", contact.stepsPerSecond, "1/s",
-                settings.contactWorld() + ", " + contact.contacts + " contact points"));
+                settings.contactWorld() + ", " + contact.contacts.hand()
+                        + " hand contact points, " + contact.contacts.other() + " others"));
         out.add(new Metric("overhead_fraction", contact.overhead, "1",
                 "time outside JBullet's stepSimulation, contact world"));
         out.add(new Metric("bare_steps_per_second_contact", contact.bareStepsPerSecond, "1/s",
@@ -79,26 +82,37 @@ public final class Benchmark {
     }
 
     private record Speed(double stepsPerSecond, double overhead, double bareStepsPerSecond,
-            int contacts) {}
+            ContactSplit contacts) {}
 
-    private Speed speed(Path world) {
+    /**
+     * Steps a world at the thesis's settings; with {@code moveFingers}, the fingers move as in
+     * the speed experiment's free half ({@link FingerMotion}).
+     */
+    private Speed speed(Path world, boolean moveFingers) {
         int steps = (int) Math.round(settings.seconds() * 500);
         double[] sps = new double[settings.runs()];
         double[] overhead = new double[settings.runs()];
         double[] bare = new double[settings.runs()];
-        int contacts = 0;
+        ContactSplit contacts = new ContactSplit(0, 0);
         for (int warm = -1; warm < settings.runs(); warm++) {
             SimulatedWorld w = thesisSettings(SimulatedWorld.load(world));
             Simulator sim = w.simulator();
+            java.util.Optional<org.graspsim.robot.sim.SimulatedRobot> hand = moveFingers
+                    ? java.util.Optional.of(org.graspsim.robot.sim.SimulatedRobot.attach(w,
+                            "hand")) : java.util.Optional.empty();
+            java.util.Optional<FingerMotion> fingers = hand.map(FingerMotion::new);
             sim.step(0.2); // settle into contact
             long b0 = w.physics().bulletNanos();
             long t0 = System.nanoTime();
             for (int i = 0; i < steps; i++) {
+                double t = sim.time();
+                fingers.ifPresent(f -> f.apply(t));
                 sim.singleStep();
             }
             long total = System.nanoTime() - t0;
             long bullet = w.physics().bulletNanos() - b0;
-            contacts = w.physics().contactCount();
+            contacts = ContactSplit.of(w.physics(), "hand");
+            hand.ifPresent(org.graspsim.robot.sim.SimulatedRobot::close);
             long t1 = System.nanoTime();
             for (int i = 0; i < steps; i++) {
                 w.physics().stepBare(sim.timestep());

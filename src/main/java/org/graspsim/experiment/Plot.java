@@ -24,17 +24,33 @@ import org.jfree.data.xy.XYSeriesCollection;
  * @param yLabel the y axis label with its unit
  * @param series the curves
  * @param markers whether to draw a marker at each point (for sweeps; curves over time have none)
+ * @param reference the reference's (the thesis's) values, drawn as large unconnected marks
  */
 public record Plot(String title, String xLabel, String yLabel, List<Series> series,
-        boolean markers) {
+        boolean markers, List<Series> reference) {
     /** Width of the written image, pixels. */
     public static final int WIDTH = 800;
     /** Height of the written image, pixels. */
     public static final int HEIGHT = 500;
 
-    /** Copies the list. */
+    /** Copies the lists. */
     public Plot {
         series = List.copyOf(series);
+        reference = List.copyOf(reference);
+    }
+
+    /**
+     * A plot without reference values.
+     *
+     * @param title the title
+     * @param xLabel the x axis label with its unit
+     * @param yLabel the y axis label with its unit
+     * @param series the curves
+     * @param markers whether to draw a marker at each point
+     */
+    public Plot(String title, String xLabel, String yLabel, List<Series> series,
+            boolean markers) {
+        this(title, xLabel, yLabel, series, markers, List.of());
     }
 
     /**
@@ -45,7 +61,9 @@ public record Plot(String title, String xLabel, String yLabel, List<Series> seri
      */
     public void write(Path png) {
         XYSeriesCollection data = new XYSeriesCollection();
-        for (Series s : series) {
+        List<Series> all = new java.util.ArrayList<>(series);
+        all.addAll(reference);
+        for (Series s : all) {
             XYSeries xy = new XYSeries(s.name(), false, true);
             double[] x = s.x();
             double[] y = s.y();
@@ -66,12 +84,47 @@ public record Plot(String title, String xLabel, String yLabel, List<Series> seri
         for (int i = 0; i < series.size(); i++) {
             r.setSeriesStroke(i, new BasicStroke(2f));
         }
+        for (int i = series.size(); i < all.size(); i++) {
+            r.setSeriesLinesVisible(i, false);
+            r.setSeriesShapesVisible(i, true);
+            r.setSeriesShape(i, new java.awt.geom.Rectangle2D.Double(-6, -6, 12, 12));
+            r.setSeriesPaint(i, Color.BLACK);
+        }
         plot.setRenderer(r);
         ((NumberAxis) plot.getRangeAxis()).setAutoRangeIncludesZero(false);
+        readable((NumberAxis) plot.getDomainAxis(), all, true);
+        readable((NumberAxis) plot.getRangeAxis(), all, false);
         try {
             ChartUtils.saveChartAsPNG(png.toFile(), chart, WIDTH, HEIGHT);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot write " + png + ": " + e.getMessage(), e);
+        }
+    }
+
+    /**
+     * Plain decimal tick labels, and a range around the value when every point has the same
+     * coordinate on this axis (one point: JFreeChart would otherwise zoom in until its ticks
+     * read "5E2").
+     */
+    private static void readable(NumberAxis axis, List<Series> all, boolean x) {
+        double lo = Double.POSITIVE_INFINITY;
+        double hi = Double.NEGATIVE_INFINITY;
+        for (Series s : all) {
+            double[] xs = s.x();
+            double[] ys = s.y();
+            for (int i = 0; i < xs.length; i++) {
+                if (Double.isFinite(xs[i]) && Double.isFinite(ys[i])) {
+                    double v = x ? xs[i] : ys[i];
+                    lo = Math.min(lo, v);
+                    hi = Math.max(hi, v);
+                }
+            }
+        }
+        axis.setNumberFormatOverride(new java.text.DecimalFormat("0.####",
+                java.text.DecimalFormatSymbols.getInstance(java.util.Locale.ROOT)));
+        if (lo <= hi && hi - lo <= 1e-9 * Math.max(1, Math.abs(hi))) {
+            double pad = Math.max(Math.abs(hi) * 0.2, 0.1);
+            axis.setRange(lo - pad, hi + pad);
         }
     }
 }

@@ -5,7 +5,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.graspsim.robot.Joint;
+import java.util.Optional;
 import org.graspsim.robot.sim.SimulatedRobot;
 import org.graspsim.sim.devices.SimulatedWorld;
 
@@ -39,7 +39,7 @@ public final class SpeedExperiment implements Experiment {
 
     /** One measured point. */
     private record Point(SimSettings settings, double realTimeFactor, double stepsPerSecond,
-            int contacts) {}
+            ContactSplit contacts) {}
 
     @Override
     public String name() {
@@ -75,7 +75,10 @@ public final class SpeedExperiment implements Experiment {
                 + " runs on). Real-time factor = simulated time / wall time; 0.5 means two"
                 + " seconds of computing per simulated second. Free: `default.xml`, FFJ3, MFJ3,"
                 + " RFJ3 and LFJ3 follow 30° + 30° sin(πt) together (no finger touches"
-                + " anything; the objects rest on the table). Contact: `%s`, held still. Thesis"
+                + " anything; the objects rest on the table). Contact: `%s`, held still."
+                + " Contact points are counted at the end of each point, split into those of"
+                + " the hand (a hand body is one of the two) and the others (objects on the"
+                + " table); the thesis's fig. 7.2 shows 4 per finger. Thesis"
                 + " (Core2Duo 6600, 2.4 GHz; figure values are not in its text): real time is"
                 + " not reached above 100 steps/s; the manipulations of 7.3 ran at about 1/3 of"
                 + " real time (100-200 steps/s) at 1/500 s and 80 iterations (the thesis value"
@@ -117,45 +120,47 @@ public final class SpeedExperiment implements Experiment {
             List<SimSettings> settings, double seconds) {
         SimulatedWorld w = SimSettings.THESIS.load(world);
         SimulatedRobot hand = SimulatedRobot.attach(w, "hand");
-        List<Joint> j3 = new ArrayList<>();
-        if (c == Condition.FREE) {
-            for (String f : List.of("FF", "MF", "RF", "LF")) {
-                j3.add(hand.requireJoint(f + "J3"));
-            }
-        }
+        Optional<FingerMotion> fingers = c == Condition.FREE ? Optional.of(new FingerMotion(hand))
+                : Optional.empty();
         // warm-up by steps, not simulated time: the JIT needs a few thousand steps in any sweep
-        run(w, j3, WARM_UP_STEPS * w.simulator().timestep());
+        run(w, fingers, WARM_UP_STEPS * w.simulator().timestep());
         List<Point> out = new ArrayList<>();
         for (SimSettings s : settings) {
             s.apply(w);
             long steps = w.simulator().steps();
             double t0 = w.simulator().time();
             long n0 = System.nanoTime();
-            run(w, j3, seconds);
+            run(w, fingers, seconds);
             double wall = (System.nanoTime() - n0) / 1e9;
             double simulated = w.simulator().time() - t0;
             Point p = new Point(s, simulated / wall, (w.simulator().steps() - steps) / wall,
-                    w.physics().contactCount());
-            run.progress("%s, %s: %.2f x real time (%.0f steps/s, %d contact points)", c.key, s,
-                    p.realTimeFactor(), p.stepsPerSecond(), p.contacts());
+                    ContactSplit.of(w.physics(), "hand"));
+            run.progress("%s, %s: %.2f x real time (%.0f steps/s, %d contact points of the"
+                    + " hand, %d others)", c.key, s, p.realTimeFactor(), p.stepsPerSecond(),
+                    p.contacts().hand(), p.contacts().other());
             out.add(p);
         }
         hand.close();
         return out;
     }
 
-    private static void run(SimulatedWorld w, List<Joint> j3, double seconds) {
+    private static void run(SimulatedWorld w, Optional<FingerMotion> fingers, double seconds) {
         int steps = StepResponse.steps(seconds, w.simulator().timestep());
         for (int i = 0; i < steps; i++) {
-            double target = 30 + 30 * Math.sin(Math.PI * w.simulator().time());
-            for (Joint j : j3) {
-                j.target().set(target);
-            }
+            double t = w.simulator().time();
+            fingers.ifPresent(f -> f.apply(t));
             w.simulator().singleStep();
         }
     }
 
     private static void record(ExperimentRun run, Condition c, Point p) {
+        if (p.settings().equals(SimSettings.THESIS)) {
+            // thesis fig. 7.2: each finger touches the object with 4 points (20 in all)
+            run.measured("hand_contact_points_" + c.key, p.settings().toString(),
+                    p.contacts().hand(), "1", c == Condition.CONTACT ? 20 : 0);
+            run.measured("other_contact_points_" + c.key, p.settings().toString(),
+                    p.contacts().other(), "1", Double.NaN);
+        }
         String parameter = "real_time_factor_" + c.key;
         boolean thesisPoint = p.settings().equals(SimSettings.THESIS);
         if (c == Condition.CONTACT && thesisPoint) {
@@ -176,10 +181,12 @@ public final class SpeedExperiment implements Experiment {
         List<double[]> rows = new ArrayList<>();
         for (Point p : points) {
             rows.add(new double[] {p.settings().stepsPerSecond(), p.settings().iterations(),
-                p.realTimeFactor(), p.stepsPerSecond(), p.contacts()});
+                p.realTimeFactor(), p.stepsPerSecond(), p.contacts().hand(),
+                p.contacts().other()});
         }
         run.data("speed-" + c.key + ".csv", List.of("steps_per_second", "iterations",
-                "real_time_factor", "computed_steps_per_wall_second", "contact_points"), rows);
+                "real_time_factor", "computed_steps_per_wall_second", "hand_contact_points",
+                "other_contact_points"), rows);
     }
 
     private static void plot(ExperimentRun run, String name, List<List<Point>> conditions,

@@ -77,6 +77,36 @@ final class StepResponse {
         }
 
         /**
+         * The rise time: from when J2 has covered 10 % of the step until it has covered 90 %.
+         *
+         * @return s; NaN if it never covers 90 %
+         */
+        double riseTime() {
+            double t10 = crossing(0.1);
+            double t90 = crossing(0.9);
+            return Double.isNaN(t10) || Double.isNaN(t90) ? Double.NaN : t90 - t10;
+        }
+
+        /**
+         * When J2 first covers a fraction of the step, linearly interpolated between the two
+         * samples around the crossing, s; NaN if never.
+         */
+        private double crossing(double fraction) {
+            double level = from + fraction * (to - from);
+            double dir = Math.signum(to - from);
+            for (int i = 0; i < j2.length; i++) {
+                if (dir * (j2[i] - level) >= 0) {
+                    if (i == 0 || j2[i] == j2[i - 1]) {
+                        return time[i];
+                    }
+                    double f = (level - j2[i - 1]) / (j2[i] - j2[i - 1]);
+                    return time[i - 1] + f * (time[i] - time[i - 1]);
+                }
+            }
+            return Double.NaN;
+        }
+
+        /**
          * J1 − J2 at the end of the recording (thesis 7.2: on the real hand J1 stays a little
          * more open than J2).
          *

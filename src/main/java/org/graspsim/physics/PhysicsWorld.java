@@ -279,6 +279,26 @@ public final class PhysicsWorld {
     }
 
     /**
+     * The deepest overlap of any two named bodies where they are now: runs JBullet's collision
+     * detection for the current poses (nothing moves; the contact cache is refreshed as the
+     * next step would refresh it) and returns the contact point with the most negative
+     * distance. For {@code check}, which reports how far a world's bodies overlap at load.
+     *
+     * @return the deepest overlapping contact (distance &lt; 0, cm), or empty if none overlap
+     */
+    public Optional<Contact> deepestOverlap() {
+        checkThread();
+        dynamics.performDiscreteCollisionDetection();
+        Contact deepest = null;
+        for (Contact c : contacts()) {
+            if (c.distance() < 0 && (deepest == null || c.distance() < deepest.distance())) {
+                deepest = c;
+            }
+        }
+        return Optional.ofNullable(deepest);
+    }
+
+    /**
      * The number of contact points of the last step, without building records.
      *
      * @return the count
