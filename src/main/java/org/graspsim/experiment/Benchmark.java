@@ -63,7 +63,8 @@ public final class Benchmark {
         List<Metric> out = new ArrayList<>();
         Speed free = speed(settings.freeWorld(), true);
         out.add(new Metric("steps_per_second_free", free.stepsPerSecond, "1/s",
-                settings.freeWorld() + ", FFJ3-LFJ3 moving (30 + 30 sin(pi t) deg), "
+                settings.freeWorld() + (free.fingersMoved ? ", FFJ3-LFJ3 moving (30 + 30"
+                        + " sin(pi t) deg), " : ", no hand fingers to move, ")
                         + free.contacts.hand() + " hand contact points, "
                         + free.contacts.other() + " others"));
         Speed contact = speed(settings.contactWorld(), false);
@@ -82,7 +83,7 @@ public final class Benchmark {
     }
 
     private record Speed(double stepsPerSecond, double overhead, double bareStepsPerSecond,
-            ContactSplit contacts) {}
+            ContactSplit contacts, boolean fingersMoved) {}
 
     /**
      * Steps a world at the thesis's settings; with {@code moveFingers}, the fingers move as in
@@ -94,12 +95,15 @@ public final class Benchmark {
         double[] overhead = new double[settings.runs()];
         double[] bare = new double[settings.runs()];
         ContactSplit contacts = new ContactSplit(0, 0);
+        boolean moved = false;
         for (int warm = -1; warm < settings.runs(); warm++) {
             SimulatedWorld w = thesisSettings(SimulatedWorld.load(world));
             Simulator sim = w.simulator();
             java.util.Optional<org.graspsim.robot.sim.SimulatedRobot> hand = moveFingers
-                    ? java.util.Optional.of(org.graspsim.robot.sim.SimulatedRobot.attach(w,
-                            "hand")) : java.util.Optional.empty();
+                    && FingerMotion.canMove(w) ? java.util.Optional.of(
+                            org.graspsim.robot.sim.SimulatedRobot.attach(w, "hand"))
+                    : java.util.Optional.empty();
+            moved = hand.isPresent();
             java.util.Optional<FingerMotion> fingers = hand.map(FingerMotion::new);
             sim.step(0.2); // settle into contact
             long b0 = w.physics().bulletNanos();
@@ -126,7 +130,7 @@ public final class Benchmark {
                         world.getFileName(), warm + 1, sps[warm], overhead[warm]);
             }
         }
-        return new Speed(median(sps), median(overhead), median(bare), contacts);
+        return new Speed(median(sps), median(overhead), median(bare), contacts, moved);
     }
 
     private static SimulatedWorld thesisSettings(SimulatedWorld w) {

@@ -24,6 +24,17 @@ final class FingerMotion {
     }
 
     /**
+     * Whether a world has the hand "hand" with the four fingers' J3 that this motion moves.
+     *
+     * @param w the world
+     * @return true if hand/ff/J3, hand/mf/J3, hand/rf/J3 and hand/lf/J3 exist
+     */
+    static boolean canMove(org.graspsim.sim.devices.SimulatedWorld w) {
+        return List.of("ff", "mf", "rf", "lf").stream()
+                .allMatch(f -> w.physics().joint("hand/" + f + "/J3").isPresent());
+    }
+
+    /**
      * The J3 target at a time.
      *
      * @param time s of simulated time
