@@ -15,6 +15,7 @@
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <maven.compiler.release>17</maven.compiler.release>
     <jbullet.version>1.0.3</jbullet.version>
+    <libbulletjme.version>23.1.0</libbulletjme.version>
     <vecmath.version>1.5.2</vecmath.version>
     <picocli.version>4.7.7</picocli.version>
     <junit.version>5.11.4</junit.version>
@@ -41,6 +42,20 @@
       <groupId>com.github.stephengold</groupId>
       <artifactId>jbullet</artifactId>
       <version>${jbullet.version}</version>
+    </dependency>
+    <dependency>
+      <!-- native Bullet 3 (issue 13): the Java classes; the native library is in the classifier jar -->
+      <groupId>com.github.stephengold</groupId>
+      <artifactId>Libbulletjme-Linux64</artifactId>
+      <version>${libbulletjme.version}</version>
+    </dependency>
+    <dependency>
+      <!-- single precision, single-threaded: deterministic runs -->
+      <groupId>com.github.stephengold</groupId>
+      <artifactId>Libbulletjme-Linux64</artifactId>
+      <version>${libbulletjme.version}</version>
+      <classifier>SpRelease</classifier>
+      <scope>runtime</scope>
     </dependency>
     <dependency>
       <groupId>javax.vecmath</groupId>

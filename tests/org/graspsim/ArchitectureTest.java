@@ -7,12 +7,16 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import java.util.stream.Collectors;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 
 /**
- * The package dependencies point one way (STYLE.md): only {@code physics} touches JBullet and
- * vecmath; the world description knows nothing of physics or the simulator; physics nothing of
+ * The package dependencies point one way (STYLE.md): only the engine packages {@code
+ * physics.jbullet} (JBullet, vecmath) and {@code physics.bullet3} (Libbulletjme) touch engine
+ * classes, by import or by fully qualified name, and neither touches the other's; the world description knows nothing of physics or the simulator; physics nothing of
  * the simulator; the viewer and the panel nothing of physics, and the panel no Robot
  * implementation.
  */
@@ -37,18 +41,92 @@ class ArchitectureTest {
         return out;
     }
 
-    @Test
-    void onlyPhysicsUsesJBullet() throws IOException {
-        List<String> bad = new ArrayList<>();
-        try (Stream<Path> dirs = Files.list(SOURCES)) {
-            for (Path d : dirs.filter(Files::isDirectory).toList()) {
-                String pkg = d.getFileName().toString();
-                if (!pkg.equals("physics")) {
-                    bad.addAll(offenders(pkg, "com.bulletphysics", "javax.vecmath"));
+    /** JBullet's packages. */
+    private static final List<String> JBULLET = List.of("com.bulletphysics", "javax.vecmath");
+    /** Libbulletjme's packages. */
+    private static final List<String> LIBBULLETJME = List.of("com.jme3", "jme3utilities",
+            "vhacd", "vhacd4");
+
+    /**
+     * Files under a directory that name any of the packages in code, by import or by a fully
+     * qualified name (comments and string literals are not code).
+     */
+    private static List<String> usesOf(Path dir, List<String> packages, Path... except)
+            throws IOException {
+        List<String> out = new ArrayList<>();
+        Pattern name = Pattern.compile("(?<![\\w.])(" + packages.stream()
+                .map(Pattern::quote).collect(Collectors.joining("|")) + ")\\.[\\w*]");
+        try (Stream<Path> files = Files.walk(dir)) {
+            for (Path f : files.filter(p -> p.toString().endsWith(".java")).toList()) {
+                if (Stream.of(except).anyMatch(f::startsWith)) {
+                    continue;
+                }
+                String[] lines = code(Files.readString(f)).split("\n", -1);
+                for (int i = 0; i < lines.length; i++) {
+                    Matcher m = name.matcher(lines[i]);
+                    if (m.find()) {
+                        out.add(SOURCES.relativize(f) + ":" + (i + 1) + ": " + lines[i].strip());
+                    }
                 }
             }
         }
-        assertEquals(List.of(), bad);
+        return out;
+    }
+
+    /** Java source with comments and string/char literals blanked (line breaks kept). */
+    static String code(String src) {
+        StringBuilder b = new StringBuilder(src.length());
+        int i = 0;
+        while (i < src.length()) {
+            char c = src.charAt(i);
+            if (c == '/' && i + 1 < src.length() && src.charAt(i + 1) == '/') {
+                while (i < src.length() && src.charAt(i) != '\n') {
+                    i++;
+                }
+            } else if (c == '/' && i + 1 < src.length() && src.charAt(i + 1) == '*') {
+                int end = src.indexOf("*/", i + 2);
+                end = end < 0 ? src.length() : end + 2;
+                for (int k = i; k < end; k++) {
+                    b.append(src.charAt(k) == '\n' ? '\n' : ' ');
+                }
+                i = end;
+            } else if (c == '"' || c == '\'') {
+                b.append(' ');
+                i++;
+                while (i < src.length() && src.charAt(i) != c && src.charAt(i) != '\n') {
+                    i += src.charAt(i) == '\\' ? 2 : 1;
+                }
+                i++;
+            } else {
+                b.append(c);
+                i++;
+            }
+        }
+        return b.toString();
+    }
+
+    @Test
+    void onlyTheEnginePackagesUseEngineClasses() throws IOException {
+        Path jbullet = SOURCES.resolve("physics/jbullet");
+        Path bullet3 = SOURCES.resolve("physics/bullet3");
+        List<String> engines = new ArrayList<>(JBULLET);
+        engines.addAll(LIBBULLETJME);
+        assertEquals(List.of(), usesOf(SOURCES, engines, jbullet, bullet3),
+                "engine classes outside physics.jbullet and physics.bullet3");
+        assertEquals(List.of(), usesOf(jbullet, LIBBULLETJME), "Libbulletjme in the JBullet engine");
+        assertEquals(List.of(), usesOf(bullet3, JBULLET), "JBullet in the Bullet 3 engine");
+    }
+
+    @Test
+    void theCheckSeesFullyQualifiedNamesButNotComments() {
+        String src = "class A {\n  // com.bulletphysics.Foo in a comment\n"
+                + "  /* javax.vecmath.Vector3f */ String s = \"com.jme3.math.Vector3f\";\n"
+                + "  Object o = new com.jme3.math.Vector3f();\n}\n";
+        String c = code(src);
+        assertEquals(6, c.split("\n", -1).length, "line breaks kept");
+        assertEquals(-1, c.indexOf("bulletphysics"));
+        assertEquals(-1, c.indexOf("vecmath"));
+        assertEquals(c.indexOf("com.jme3"), c.lastIndexOf("com.jme3"), "only the code's name");
     }
 
     @Test

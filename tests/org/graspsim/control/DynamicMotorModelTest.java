@@ -1,7 +1,6 @@
 package org.graspsim.control;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import org.junit.jupiter.api.Test;
 
@@ -10,19 +9,6 @@ class DynamicMotorModelTest {
     void oneNewtonMetreIsTenMillionInternalUnits() {
         // 1 kg·m²/s² = 1000 g · 10000 cm² / s²
         assertEquals(1000.0 * 100 * 100, DynamicMotorModel.toInternalTorque(1), 0.0);
-    }
-
-    @Test
-    void impulseIsTorqueTimesStepPerIteration() {
-        DynamicMotorModel motor = new DynamicMotorModel(4, 120, 0);
-        // 4 N·m = 4e7 g·cm²/s², over 2 ms, shared by 20 iterations
-        assertEquals(4e7 * 0.002 / 20, motor.impulsePerIteration(0.002, 20), 1e-9);
-        assertEquals(
-                20 * motor.impulsePerIteration(0.002, 20),
-                motor.impulsePerIteration(0.002, 1),
-                1e-9,
-                "the per-step total does not depend on the iterations");
-        assertThrows(IllegalArgumentException.class, () -> motor.impulsePerIteration(0.002, 0));
     }
 
     @Test

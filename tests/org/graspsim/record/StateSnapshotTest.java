@@ -160,13 +160,15 @@ class StateSnapshotTest {
     }
 
     private static void assertStatesEqual(PhysicsState a, PhysicsState b) {
+        assertEquals(a.engine(), b.engine());
         assertEquals(a.bodies().size(), b.bodies().size());
         for (int i = 0; i < a.bodies().size(); i++) {
             PhysicsState.Body x = a.bodies().get(i);
             PhysicsState.Body y = b.bodies().get(i);
             assertArrayEquals(x.transform(), y.transform(), x.name());
             assertArrayEquals(x.velocity(), y.velocity(), x.name());
-            assertArrayEquals(x.interpolationTransform(), y.interpolationTransform(), x.name());
+            assertArrayEquals(x.engineFloats(), y.engineFloats(), x.name());
+            assertArrayEquals(x.engineInts(), y.engineInts(), x.name());
         }
         assertEquals(a.joints(), b.joints());
         assertEquals(a.manifolds().size(), b.manifolds().size());
@@ -217,7 +219,7 @@ class StateSnapshotTest {
     @Test
     void aFileThatIsNotASnapshotIsRefusedWithItsLine() throws IOException {
         Path f = dir.resolve("bad.xml");
-        Files.writeString(f, "<state version=\"1\" world=\"w\">\n  <simulator timestep=\"x\"/>\n</state>\n");
+        Files.writeString(f, "<state version=\"2\" engine=\"jbullet\" world=\"w\">\n  <simulator timestep=\"x\"/>\n</state>\n");
         InputFileException e = assertThrows(InputFileException.class, () -> StateFile.read(f));
         assertTrue(e.getMessage().contains("bad.xml:2"), e.getMessage());
         assertTrue(e.getMessage().contains("'x' is not a number"), e.getMessage());

@@ -5,15 +5,13 @@ import java.util.Objects;
 import org.graspsim.core.Checks;
 
 /**
- * The arithmetic of a dynamic motor (thesis 6.4.1) that the physics wiring hands to a JBullet
- * hinge motor: a target velocity in rad/s and a maximum impulse.
+ * The arithmetic of a dynamic motor (thesis 6.4.1) that the physics wiring hands to a hinge
+ * motor: a target velocity in rad/s and a maximum torque in N·m (each engine converts the torque
+ * to what its solver clamps).
  *
  * <ul>
- *   <li><b>Impulse.</b> JBullet clamps the motor impulse per solver iteration, not per step
- *       (reference/jbullet-notes.md), so a torque limit {@code τmax} becomes {@code τmax·T /
- *       iterations}. The simulator's internal units are cm, g and s, in which a torque is
- *       g·cm²/s²: 1 N·m = 1 kg·m²/s² = 1000 g · 10⁴ cm²/s² = 1e7 g·cm²/s², and an angular
- *       impulse is g·cm²/s.
+ *   <li><b>Units.</b> The simulator's internal units are cm, g and s, in which a torque is
+ *       g·cm²/s²: 1 N·m = 1 kg·m²/s² = 1000 g · 10⁴ cm²/s² = 1e7 g·cm²/s².
  *   <li><b>Friction emulation.</b> "die Winkeländerung mit einem einstellbaren negativen Faktor
  *       multipliziert und zusätzlich auf die vom Regler bestimmte Zielgeschwindigkeit addiert":
  *       {@code target = command - frictionFactor · Δangle/T}, where Δangle is the change of the
@@ -62,19 +60,6 @@ public final class DynamicMotorModel {
      */
     public static double toInternalTorque(double newtonMetres) {
         return newtonMetres * INTERNAL_TORQUE_PER_NEWTON_METRE;
-    }
-
-    /**
-     * The maximum impulse to pass to JBullet for each solver iteration.
-     *
-     * @param dt the step length (s, > 0)
-     * @param solverIterations the constraint solver's iterations per step (>= 1)
-     * @return {@code τmax·dt/iterations} in g·cm²/s
-     */
-    public double impulsePerIteration(double dt, int solverIterations) {
-        Checks.positive(dt, "dt");
-        Checks.inRange(solverIterations, 1, Integer.MAX_VALUE, "solverIterations");
-        return toInternalTorque(maxTorque) * dt / solverIterations;
     }
 
     /**

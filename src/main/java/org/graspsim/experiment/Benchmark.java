@@ -91,17 +91,17 @@ public final class Benchmark {
             SimulatedWorld w = thesisSettings(SimulatedWorld.load(world));
             Simulator sim = w.simulator();
             sim.step(0.2); // settle into contact
-            long b0 = w.physics().bulletNanos();
+            long b0 = w.physics().engineNanos();
             long t0 = System.nanoTime();
             for (int i = 0; i < steps; i++) {
                 sim.singleStep();
             }
             long total = System.nanoTime() - t0;
-            long bullet = w.physics().bulletNanos() - b0;
+            long bullet = w.physics().engineNanos() - b0;
             contacts = w.physics().contactCount();
             long t1 = System.nanoTime();
             for (int i = 0; i < steps; i++) {
-                w.physics().stepBare(sim.timestep());
+                w.physics().stepEngineOnly(sim.timestep());
             }
             long bareNanos = System.nanoTime() - t1;
             if (warm >= 0) {

@@ -1,10 +1,5 @@
 package org.graspsim.physics;
 
-import com.bulletphysics.collision.dispatch.CollisionObject;
-import com.bulletphysics.dynamics.RigidBody;
-import com.bulletphysics.dynamics.constraintsolver.Point2PointConstraint;
-import com.bulletphysics.linearmath.Transform;
-import javax.vecmath.Vector3f;
 import org.graspsim.core.math.Vec3;
 
 /**
@@ -14,12 +9,9 @@ import org.graspsim.core.math.Vec3;
  * body is kept awake while held. Use it on the thread that owns the physics world.
  */
 public final class BodyDragger {
-    /** The constraint's error reduction per step (JBullet's default is 0.3). */
-    private static final float TAU = 0.3f;
-
     private final PhysicsWorld world;
     private final PhysicsBody body;
-    private final Point2PointConstraint constraint;
+    private final PhysicsWorld.DragConstraint constraint;
     private final Vec3 pivotInBody;
     private Vec3 target;
     private boolean released;
@@ -29,11 +21,7 @@ public final class BodyDragger {
         this.body = body;
         this.pivotInBody = body.pose().inverse().transform(grabPoint);
         this.target = grabPoint;
-        this.constraint = new Point2PointConstraint(body.rigidBody(),
-                Converter.toBullet(pivotInBody));
-        constraint.setting.tau = TAU;
-        body.rigidBody().setActivationState(CollisionObject.DISABLE_DEACTIVATION);
-        world.dynamics().addConstraint(constraint, true);
+        this.constraint = world.addDrag(body, pivotInBody, grabPoint);
     }
 
     /**
@@ -66,8 +54,7 @@ public final class BodyDragger {
         world.checkThread();
         checkHeld();
         target = worldPoint;
-        constraint.setPivotB(Converter.toBullet(worldPoint));
-        body.rigidBody().activate();
+        constraint.moveTo(worldPoint);
     }
 
     /** Removes the constraint and leaves the body to the physics; idempotent. */
@@ -77,10 +64,7 @@ public final class BodyDragger {
             return;
         }
         released = true;
-        world.dynamics().removeConstraint(constraint);
-        RigidBody rb = body.rigidBody();
-        rb.forceActivationState(CollisionObject.ACTIVE_TAG);
-        rb.activate();
+        constraint.release();
     }
 
     /**
@@ -107,11 +91,7 @@ public final class BodyDragger {
      * @return world frame, cm
      */
     public Vec3 heldPoint() {
-        Transform t = new Transform();
-        body.rigidBody().getWorldTransform(t);
-        Vector3f p = Converter.toBullet(pivotInBody);
-        t.transform(p);
-        return Converter.toVec3(p);
+        return body.pose().transform(pivotInBody);
     }
 
     /**

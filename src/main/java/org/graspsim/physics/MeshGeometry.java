@@ -1,11 +1,9 @@
 package org.graspsim.physics;
 
-import com.bulletphysics.collision.shapes.CollisionShape;
 import java.nio.file.Path;
 import java.util.HashMap;
 import java.util.Map;
 import org.graspsim.core.math.Mat3;
-import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.mesh.ConvexHull;
 import org.graspsim.mesh.Convexity;
@@ -22,16 +20,26 @@ import org.graspsim.world.Shape;
  * chooses its collision shape: a simplified convex hull (at most {@value #HULL_POINTS} points),
  * GImpact triangles for a concave dynamic body, or a BVH triangle mesh for a static one.
  */
-final class MeshGeometry {
+public final class MeshGeometry {
     /** Points of a simplified hull. */
-    static final int HULL_POINTS = ConvexHull.DEFAULT_MAX_VERTICES;
-    /** Collision margin of hulls and concave meshes, cm (JBullet grows hulls by it). */
-    static final float MESH_MARGIN = 0.01f;
+    public static final int HULL_POINTS = ConvexHull.DEFAULT_MAX_VERTICES;
+    /** Collision margin of hulls and concave meshes, cm (engines grow hulls by it). */
+    public static final float MESH_MARGIN = 0.01f;
 
     private final Map<String, MeshLoad> cache = new HashMap<>();
 
-    /** A mesh ready to become part of a body, in its geometry block's frame. */
-    record Prepared(TriangleMesh mesh, BodyMass.Part part, Vec3 centre, Mat3 inertia,
+    /**
+     * A mesh ready to become part of a body, in its geometry block's frame.
+     *
+     * @param mesh the scaled triangles, cm
+     * @param part its mass properties
+     * @param centre its centre of mass, block frame, cm
+     * @param inertia about the centre, block axes, g·cm²
+     * @param collision hull or concave
+     * @param info what was made of it
+     * @param hull the simplified hull's points (hull collision only), cm
+     */
+    public record Prepared(TriangleMesh mesh, BodyMass.Part part, Vec3 centre, Mat3 inertia,
             Shape.Collision collision, MeshInfo info, java.util.List<Vec3> hull) {}
 
     Prepared prepare(GeometrySpec g, boolean isStatic) {
@@ -62,22 +70,6 @@ final class MeshGeometry {
                 (System.nanoTime() - start) / 1e9);
         BodyMass.Part part = BodyMass.Part.of(g.mass(), g.pose(), centre, inertia);
         return new Prepared(mesh, part, centre, inertia, collision, info, hull);
-    }
-
-    /**
-     * The collision shape of a prepared mesh with its points moved into another frame.
-     *
-     * @param p the prepared mesh
-     * @param frame the frame the shape is built in, relative to the geometry block's frame
-     * @param isStatic whether the body is static (BVH) or not (GImpact) for concave meshes
-     */
-    static CollisionShape shape(Prepared p, Pose frame, boolean isStatic) {
-        Pose inv = frame.inverse();
-        if (p.collision() == Shape.Collision.HULL) {
-            return MeshShapes.hull(p.hull().stream().map(inv::transform).toList(), MESH_MARGIN);
-        }
-        TriangleMesh moved = p.mesh().transformed(inv);
-        return isStatic ? MeshShapes.staticConcave(moved) : MeshShapes.concave(moved, MESH_MARGIN);
     }
 
     private MeshLoad read(Path file) {

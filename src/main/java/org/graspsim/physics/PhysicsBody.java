@@ -1,37 +1,33 @@
 package org.graspsim.physics;
 
-import com.bulletphysics.dynamics.RigidBody;
-import com.bulletphysics.linearmath.Transform;
-import javax.vecmath.Vector3f;
+import java.util.List;
 import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.world.BodyPlan;
 
 /**
- * A rigid body of the physics world. Its JBullet frame (the "body frame") sits at the centre of
+ * A rigid body of the physics world. Its engine frame (the "body frame") sits at the centre of
  * mass, with axes along the principal axes of inertia (or, for a single primitive, along the
  * primitive's own axes).
  */
-public final class PhysicsBody {
+public abstract class PhysicsBody {
     private final BodyPlan plan;
-    private final RigidBody rigidBody;
     private final BodyMass mass;
     private final Pose bodyFrameInPrototype;
     private final boolean kinematic;
-    private final java.util.List<MeshInfo> meshes;
-    private final Transform scratch = new Transform();
-    private final Vector3f scratchVector = new Vector3f();
-    /** torques applied since the last step, as given to JBullet (for state snapshots) */
-    private final java.util.List<float[]> pendingTorques = new java.util.ArrayList<>();
+    private final List<MeshInfo> meshes;
 
-    PhysicsBody(BodyPlan plan, RigidBody rigidBody, BodyMass mass, Pose bodyFrameInPrototype,
-            boolean kinematic, java.util.List<MeshInfo> meshes) {
-        this.plan = plan;
-        this.kinematic = kinematic;
-        this.meshes = java.util.List.copyOf(meshes);
-        this.rigidBody = rigidBody;
-        this.mass = mass;
-        this.bodyFrameInPrototype = bodyFrameInPrototype;
+    /**
+     * Takes what the builder decided for the body.
+     *
+     * @param layout the body's layout
+     */
+    protected PhysicsBody(BodyLayout layout) {
+        this.plan = layout.plan();
+        this.kinematic = layout.kinematic();
+        this.meshes = List.copyOf(layout.meshes());
+        this.mass = layout.mass();
+        this.bodyFrameInPrototype = layout.frame();
     }
 
     /**
@@ -62,11 +58,20 @@ public final class PhysicsBody {
     }
 
     /**
+     * Whether the body is moved by the physics (neither static nor kinematic).
+     *
+     * @return true for dynamic bodies
+     */
+    public boolean isDynamic() {
+        return !plan.isStatic() && !kinematic;
+    }
+
+    /**
      * What was made of the body's mesh geometry blocks, in declaration order.
      *
      * @return one entry per mesh block, empty for bodies made of primitives only
      */
-    public java.util.List<MeshInfo> meshes() {
+    public List<MeshInfo> meshes() {
         return meshes;
     }
 
@@ -81,13 +86,11 @@ public final class PhysicsBody {
     }
 
     /**
-     * Places a kinematic body for the next step (JBullet derives its velocity from the move).
+     * Places a kinematic body for the next step (the engine derives its velocity from the move).
      *
      * @param pose the body frame's new pose in the world
      */
-    void moveKinematic(Pose pose) {
-        rigidBody.getMotionState().setWorldTransform(Converter.toBullet(pose));
-    }
+    protected abstract void moveKinematic(Pose pose);
 
     /**
      * Mass properties in the prototype frame (for a static body: as if it were dynamic, mass 0
@@ -109,15 +112,11 @@ public final class PhysicsBody {
     }
 
     /**
-     * The body frame's pose in the world, read from the rigid body's world transform (not the
-     * extrapolated motion state).
+     * The body frame's pose in the world, as of the last step (not an interpolated pose).
      *
      * @return the pose, cm
      */
-    public Pose pose() {
-        rigidBody.getWorldTransform(scratch);
-        return Converter.toPose(scratch);
-    }
+    public abstract Pose pose();
 
     /**
      * The prototype origin's pose in the world.
@@ -133,18 +132,14 @@ public final class PhysicsBody {
      *
      * @return cm/s, world frame
      */
-    public Vec3 linearVelocity() {
-        return Converter.toVec3(rigidBody.getLinearVelocity(scratchVector));
-    }
+    public abstract Vec3 linearVelocity();
 
     /**
      * The angular velocity.
      *
      * @return rad/s, world frame
      */
-    public Vec3 angularVelocity() {
-        return Converter.toVec3(rigidBody.getAngularVelocity(scratchVector));
-    }
+    public abstract Vec3 angularVelocity();
 
     /**
      * Sets the velocities directly (state loading, tests, dragging); wakes the body.
@@ -152,46 +147,27 @@ public final class PhysicsBody {
      * @param linear centre-of-mass velocity, cm/s, world frame
      * @param angular rad/s, world frame
      */
-    public void setVelocities(Vec3 linear, Vec3 angular) {
-        rigidBody.setLinearVelocity(Converter.toBullet(linear));
-        rigidBody.setAngularVelocity(Converter.toBullet(angular));
-        rigidBody.activate();
-    }
+    public abstract void setVelocities(Vec3 linear, Vec3 angular);
 
     /**
-     * Applies a torque for the next step (cleared after it; static and kinematic bodies ignore it).
+     * Applies a torque for the next step (cleared after it; static and kinematic bodies ignore
+     * it).
      *
      * @param torque g·cm²/s², world frame
      */
-    void applyTorque(Vec3 torque) {
-        if (!plan.isStatic() && !kinematic) {
-            Vector3f t = Converter.toBullet(torque);
-            rigidBody.applyTorque(t);
-            pendingTorques.add(new float[] {t.x, t.y, t.z});
-        }
-    }
+    protected abstract void applyTorque(Vec3 torque);
 
-    /** JBullet cleared its forces at the end of a step. */
-    void forcesCleared() {
-        pendingTorques.clear();
-    }
+    /**
+     * Whether the body's state is no longer finite or its centre of mass left the region
+     * |x|, |y|, |z| &lt; bound.
+     *
+     * @param bound half the edge of the allowed region, cm
+     * @return true when diverged
+     */
+    protected abstract boolean divergedBeyond(double bound);
 
-    /** The torques applied for the next step, in order (copies). */
-    java.util.List<float[]> pendingTorques() {
-        return pendingTorques.stream().map(float[]::clone).toList();
-    }
-
-    /** Replaces the torques for the next step (state restore). */
-    void restorePendingTorques(java.util.List<float[]> torques) {
-        rigidBody.clearForces();
-        pendingTorques.clear();
-        for (float[] t : torques) {
-            rigidBody.applyTorque(new Vector3f(t[0], t[1], t[2]));
-            pendingTorques.add(t.clone());
-        }
-    }
-
-    RigidBody rigidBody() {
-        return rigidBody;
+    @Override
+    public String toString() {
+        return name();
     }
 }

@@ -1,55 +1,39 @@
 package org.graspsim.physics;
 
-import com.bulletphysics.collision.dispatch.CollisionDispatcher;
-import com.bulletphysics.collision.dispatch.CollisionObject;
-import com.bulletphysics.collision.shapes.BoxShape;
-import com.bulletphysics.collision.shapes.CapsuleShape;
-import com.bulletphysics.collision.shapes.CollisionShape;
-import com.bulletphysics.collision.shapes.CompoundShape;
-import com.bulletphysics.collision.shapes.CylinderShape;
-import com.bulletphysics.collision.shapes.SphereShape;
-import com.bulletphysics.dynamics.DiscreteDynamicsWorld;
-import com.bulletphysics.dynamics.RigidBody;
-import com.bulletphysics.dynamics.RigidBodyConstructionInfo;
-import com.bulletphysics.dynamics.constraintsolver.Generic6DofConstraint;
-import com.bulletphysics.dynamics.constraintsolver.HingeConstraint;
-import com.bulletphysics.dynamics.constraintsolver.Point2PointConstraint;
-import com.bulletphysics.dynamics.constraintsolver.SliderConstraint;
-import com.bulletphysics.dynamics.constraintsolver.TypedConstraint;
-import com.bulletphysics.linearmath.DefaultMotionState;
-import com.bulletphysics.linearmath.ScalarUtil;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
 import java.util.List;
-import java.util.Map;
-import javax.vecmath.Vector3f;
+import java.util.Set;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.Problem;
 import org.graspsim.core.math.Mat3;
 import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
+import org.graspsim.physics.bullet3.Bullet3Engine;
+import org.graspsim.physics.jbullet.JBulletEngine;
 import org.graspsim.world.AssembledWorld;
 import org.graspsim.world.BodyPlan;
+import org.graspsim.world.DevicePlan;
 import org.graspsim.world.GeometrySpec;
 import org.graspsim.world.JointPlan;
 import org.graspsim.world.JointType;
-import org.graspsim.world.Limit;
+import org.graspsim.world.PhysicsEngine;
 import org.graspsim.world.Shape;
 
 /**
- * Builds a {@link PhysicsWorld} from an {@link AssembledWorld}.
+ * Builds a {@link PhysicsWorld} from an {@link AssembledWorld} on the engine its configuration
+ * names. The engine-neutral decisions are made here, once for every engine:
  *
- * <p>Bodies: one JBullet rigid body per prototype instance with geometry. A single primitive
- * is used directly, its body frame at the primitive's centre; several blocks form a compound
- * shape whose body frame sits at the true centre of mass, along the principal axes of inertia.
- * Collision margins: {@value #MARGIN} cm, but at most a fifth of the smallest half extent, and
- * inside the shape (boxes and cylinders keep their outer size).
+ * <p>Bodies: one rigid body per prototype instance with geometry. A single primitive is used
+ * directly, its body frame at the primitive's centre; several blocks form a compound whose body
+ * frame sits at the true centre of mass, along the principal axes of inertia. Meshes are read
+ * and prepared once per build ({@link MeshGeometry}). Kinematic bodies: the child of every joint
+ * with a kinematic motor, and whatever a fixed joint carries on one.
  *
- * <p>Joints: hinges turn about the joint axis (JBullet's hinge frame is set up so that its
- * angle has our sign), sliders move along it, fixed joints are 6-DoF constraints with every
- * axis locked, ball joints point-to-point constraints. Bodies that a joint links do not
- * collide with each other.
+ * <p>Joints: hinges turn about the joint axis, sliders move along it, fixed joints lock every
+ * axis, ball joints are point-to-point. Bodies that a joint links do not collide with each
+ * other. {@link #jointFrames} places the joint frame in the two bodies.
  */
 public final class PhysicsBuilder {
     /** Default collision margin, cm (0.4 mm). */
@@ -57,8 +41,7 @@ public final class PhysicsBuilder {
 
     private final AssembledWorld world;
     private final List<Problem> problems = new ArrayList<>();
-    private java.util.Set<String> kinematicJoints = java.util.Set.of();
-    private java.util.Set<String> kinematicBodies = java.util.Set.of();
+    private Set<String> kinematicBodies = Set.of();
     private final MeshGeometry meshes = new MeshGeometry();
 
     private PhysicsBuilder(AssembledWorld world) {
@@ -66,7 +49,7 @@ public final class PhysicsBuilder {
     }
 
     /**
-     * Builds the physics world.
+     * Builds the physics world on the world's engine.
      *
      * @param world the assembled world
      * @return the physics world, ready to step
@@ -76,47 +59,42 @@ public final class PhysicsBuilder {
         return new PhysicsBuilder(world).run();
     }
 
+    /**
+     * Builds the physics world on a given engine.
+     *
+     * @param world the assembled world
+     * @param engine the engine, whatever the world names
+     * @return the physics world, ready to step
+     * @throws InputFileException if something in the description cannot be built
+     */
+    public static PhysicsWorld build(AssembledWorld world, PhysicsEngine engine) {
+        return build(world.withEngine(engine));
+    }
+
     private PhysicsWorld run() {
-        CollisionDispatcher[] dispatcher = new CollisionDispatcher[1];
-        DiscreteDynamicsWorld dynamics =
-                PhysicsWorld.newDynamicsWorld(world.config().gravity(), dispatcher);
-        MeshShapes.registerGImpact(dispatcher[0]);
-        kinematicJoints = kinematicJoints();
-        kinematicBodies = kinematicBodies(kinematicJoints);
-        Map<String, PhysicsBody> bodies = new LinkedHashMap<>();
+        kinematicBodies = kinematicBodies(kinematicJoints());
+        List<BodyLayout> bodies = new ArrayList<>();
         for (BodyPlan plan : world.bodies()) {
-            PhysicsBody b = buildBody(plan);
+            BodyLayout b = layout(plan);
             if (b != null) {
-                bodies.put(plan.name(), b);
-            }
-        }
-        Map<String, PhysicsJoint> joints = new LinkedHashMap<>();
-        if (problems.isEmpty()) {
-            for (JointPlan plan : world.joints()) {
-                joints.put(plan.name(), buildJoint(plan, bodies));
+                bodies.add(b);
             }
         }
         if (!problems.isEmpty()) {
             throw new InputFileException(problems);
         }
-        for (PhysicsBody b : bodies.values()) {
-            dynamics.addRigidBody(b.rigidBody());
-        }
-        for (PhysicsJoint j : joints.values()) {
-            if (j.constraint() != null) {
-                dynamics.addConstraint(j.constraint(), true);
-            }
-        }
-        return new PhysicsWorld(dynamics, dispatcher[0], bodies, joints,
-                world.config().iterations());
+        return switch (world.engine()) {
+            case JBULLET -> JBulletEngine.build(world, bodies);
+            case BULLET3 -> Bullet3Engine.build(world, bodies);
+        };
     }
 
     // ---- kinematic chains (thesis 6.4.2, 6.5) ----------------------------------------------
 
     /** Joints driven by a kinematic motor. */
-    private java.util.Set<String> kinematicJoints() {
-        java.util.Set<String> out = new java.util.LinkedHashSet<>();
-        for (org.graspsim.world.DevicePlan d : world.devices()) {
+    private Set<String> kinematicJoints() {
+        Set<String> out = new LinkedHashSet<>();
+        for (DevicePlan d : world.devices()) {
             if (d.spec().type().equals("kinematicmotor")) {
                 String j = d.joints().getOrDefault("joint", d.joints().get("connector"));
                 if (j != null) {
@@ -131,8 +109,8 @@ public final class PhysicsBuilder {
      * Bodies moved by forward kinematics: the child of every kinematic joint, and whatever a
      * fixed joint carries on a kinematic body (the hand's forearm on the arm's flange).
      */
-    private java.util.Set<String> kinematicBodies(java.util.Set<String> joints) {
-        java.util.Set<String> out = new java.util.LinkedHashSet<>();
+    private Set<String> kinematicBodies(Set<String> joints) {
+        Set<String> out = new LinkedHashSet<>();
         boolean changed = true;
         while (changed) {
             changed = false;
@@ -153,7 +131,7 @@ public final class PhysicsBuilder {
 
     // ---- bodies ------------------------------------------------------------------------------
 
-    private PhysicsBody buildBody(BodyPlan plan) {
+    private BodyLayout layout(BodyPlan plan) {
         List<GeometrySpec> geometries = plan.prototype().geometries();
         boolean isStatic = plan.isStatic();
         boolean massless = geometries.stream().anyMatch(g -> !(g.mass() > 0));
@@ -185,51 +163,27 @@ public final class PhysicsBuilder {
                 ? new BodyMass(0, Vec3.ZERO, Mat3.ZERO, Vec3.ZERO, Quat.IDENTITY)
                 : BodyMass.combine(parts);
         Pose frame;
-        CollisionShape shape;
         Vec3 inertia;
+        List<BodyLayout.Part> shapeParts = new ArrayList<>();
         if (geometries.size() == 1 && prepared.get(0) == null) {
             // a single primitive: its own frame is principal
             GeometrySpec g = geometries.get(0);
             frame = g.pose();
-            shape = primitive(g.shape());
             inertia = massless ? Vec3.ZERO : BodyMass.primitiveInertia(g.shape(), g.mass());
+            shapeParts.add(new BodyLayout.Part(Pose.IDENTITY, g.shape(), null));
         } else {
             frame = massless ? Pose.IDENTITY : new Pose(mass.centreOfMass(), mass.principalFrame());
             inertia = mass.principalMoments();
-            if (geometries.size() == 1) {
-                // a single mesh: its points go straight into the body frame
-                shape = MeshGeometry.shape(prepared.get(0),
-                        geometries.get(0).pose().inverse().times(frame), isStatic);
-            } else {
-                CompoundShape compound = new CompoundShape();
-                for (int i = 0; i < geometries.size(); i++) {
-                    GeometrySpec g = geometries.get(i);
-                    CollisionShape child = prepared.get(i) == null ? primitive(g.shape())
-                            : MeshGeometry.shape(prepared.get(i), Pose.IDENTITY, isStatic);
-                    compound.addChildShape(Converter.toBullet(frame.inverse().times(g.pose())),
-                            child);
-                }
-                shape = compound;
+            Pose inverse = frame.inverse();
+            for (int i = 0; i < geometries.size(); i++) {
+                GeometrySpec g = geometries.get(i);
+                shapeParts.add(new BodyLayout.Part(inverse.times(g.pose()),
+                        prepared.get(i) == null ? g.shape() : null, prepared.get(i)));
             }
         }
-        Pose start = plan.pose().times(frame);
         boolean kinematic = kinematicBodies.contains(plan.name());
-        float m = isStatic || kinematic ? 0f : (float) mass.mass();
-        RigidBodyConstructionInfo info = new RigidBodyConstructionInfo(m,
-                new DefaultMotionState(Converter.toBullet(start)), shape,
-                isStatic || kinematic ? new Vector3f() : Converter.toBullet(inertia));
-        info.friction = (float) plan.prototype().material().friction();
-        info.restitution = (float) plan.prototype().material().restitution();
-        RigidBody rb = new RigidBody(info);
-        rb.setWorldTransform(Converter.toBullet(start));
-        if (kinematic) {
-            rb.setCollisionFlags(rb.getCollisionFlags()
-                    | com.bulletphysics.collision.dispatch.CollisionFlags.KINEMATIC_OBJECT);
-            rb.setActivationState(CollisionObject.DISABLE_DEACTIVATION);
-        }
-        PhysicsBody body = new PhysicsBody(plan, rb, mass, frame, kinematic, meshInfo);
-        rb.setUserPointer(body);
-        return body;
+        return new BodyLayout(plan, mass, frame, plan.pose().times(frame),
+                isStatic || kinematic ? Vec3.ZERO : inertia, kinematic, shapeParts, meshInfo);
     }
 
     private MeshGeometry.Prepared prepareMesh(GeometrySpec g, boolean isStatic) {
@@ -247,54 +201,45 @@ public final class PhysicsBuilder {
         }
     }
 
-    private static CollisionShape primitive(Shape s) {
-        if (s instanceof Shape.Box b) {
-            Vec3 half = b.size().times(0.5);
-            BoxShape box = new BoxShape(Converter.toBullet(half));
-            box.setMargin(margin(Math.min(half.x(), Math.min(half.y(), half.z()))));
-            return box;
-        }
-        if (s instanceof Shape.Sphere sp) {
-            return new SphereShape((float) sp.radius());
-        }
-        if (s instanceof Shape.Cylinder c) {
-            Vec3 half = new Vec3(c.radius(), c.length() / 2, c.radius());
-            CylinderShape cyl = new CylinderShape(Converter.toBullet(half));
-            cyl.setMargin(margin(Math.min(c.radius(), c.length() / 2)));
-            return cyl;
-        }
-        if (s instanceof Shape.Capsule c) {
-            return new CapsuleShape((float) c.radius(), (float) (c.length() - 2 * c.radius()));
-        }
-        throw new IllegalArgumentException("not a primitive: " + s);
-    }
-
-    private static float margin(double smallestHalfExtent) {
-        return (float) Math.min(MARGIN, smallestHalfExtent / 5);
+    /**
+     * A collision margin for a primitive: {@link #MARGIN}, but at most a fifth of its smallest
+     * half extent.
+     *
+     * @param smallestHalfExtent cm
+     * @return cm
+     */
+    public static double margin(double smallestHalfExtent) {
+        return Math.min(MARGIN, smallestHalfExtent / 5);
     }
 
     // ---- joints ------------------------------------------------------------------------------
 
-    private PhysicsJoint buildJoint(JointPlan plan, Map<String, PhysicsBody> bodies) {
-        PhysicsBody parent = bodies.get(plan.parentBody());
-        PhysicsBody child = bodies.get(plan.childBody());
+    /**
+     * Where a joint's frame (z the axis) sits in its two bodies, from the bodies' poses as built:
+     * in the parent as the connector frame is now; in the child turned back by the initial
+     * position (the child was placed turned by it), so that the frames coincide at position 0.
+     *
+     * @param plan the joint
+     * @param parent its parent body as built
+     * @param child its child body as built
+     * @return {frame in parent, frame in child}, body frames, cm
+     */
+    public static Pose[] jointFrames(JointPlan plan, PhysicsBody parent, PhysicsBody child) {
         Pose jointFrame = jointFrame(plan);
         Pose inParent = parent.pose().inverse().times(jointFrame);
-        // the child was placed turned by the initial position, so the frame it carries is the
-        // joint frame turned with it
         Pose inChild = child.pose().inverse().times(jointFrame).times(initialMove(plan));
-        boolean kinematic = child.isKinematic();
-        boolean fixedBoth = (parent.isStatic() || parent.isKinematic())
-                && (child.isStatic() || child.isKinematic());
-        TypedConstraint c = fixedBoth ? null
-                : constraint(plan, parent.rigidBody(), child.rigidBody(), inParent, inChild);
-        if (!child.isStatic()) {
-            child.rigidBody().setActivationState(CollisionObject.DISABLE_DEACTIVATION);
-        }
-        if (!parent.isStatic()) {
-            parent.rigidBody().setActivationState(CollisionObject.DISABLE_DEACTIVATION);
-        }
-        return new PhysicsJoint(plan, parent, child, inParent, inChild, c, kinematic);
+        return new Pose[] {inParent, inChild};
+    }
+
+    /**
+     * Whether neither of a joint's bodies moves by the physics, so no constraint is needed.
+     *
+     * @param parent the parent body
+     * @param child the child body
+     * @return true when both are static or kinematic
+     */
+    public static boolean fixedBoth(PhysicsBody parent, PhysicsBody child) {
+        return !parent.isDynamic() && !child.isDynamic();
     }
 
     /** The initial position as a move in the joint frame (z the axis). */
@@ -313,67 +258,4 @@ public final class PhysicsBuilder {
         Quat turn = Quat.fromTo(z, plan.axis());
         return new Pose(f.position(), turn.times(f.rotation()).normalized());
     }
-
-    private static TypedConstraint constraint(JointPlan plan, RigidBody a, RigidBody b,
-            Pose inA, Pose inB) {
-        switch (plan.type()) {
-            case HINGE: {
-                // JBullet's hinge angle is minus B's turn about A's frame z: flip z so that it
-                // reads our right-handed angle about the axis.
-                Pose flip = new Pose(Vec3.ZERO, Quat.fromAxisAngle(Vec3.X, Math.PI));
-                HingeConstraint h = new HingeConstraint(a, b, Converter.toBullet(inA.times(flip)),
-                        Converter.toBullet(inB.times(flip)));
-                plan.limit().ifPresent(l -> setHingeLimit(h, Math.toRadians(l.lower()),
-                        Math.toRadians(l.upper())));
-                return h;
-            }
-            case SLIDER: {
-                // JBullet slides along its frame's x axis: turn x onto our z
-                Pose turn = new Pose(Vec3.ZERO, Quat.fromAxisAngle(Vec3.Y, -Math.PI / 2));
-                SliderConstraint s = new SliderConstraint(a, b, Converter.toBullet(inA.times(turn)),
-                        Converter.toBullet(inB.times(turn)), true);
-                Limit l = plan.limit().orElse(null);
-                s.setLowerLinLimit(l == null ? 1f : (float) l.lower());
-                s.setUpperLinLimit(l == null ? -1f : (float) l.upper());
-                s.setLowerAngLimit(0f);
-                s.setUpperAngLimit(0f);
-                return s;
-            }
-            case FIXED: {
-                Generic6DofConstraint g = new Generic6DofConstraint(a, b, Converter.toBullet(inA),
-                        Converter.toBullet(inB), true);
-                g.setLinearLowerLimit(new Vector3f());
-                g.setLinearUpperLimit(new Vector3f());
-                g.setAngularLowerLimit(new Vector3f());
-                g.setAngularUpperLimit(new Vector3f());
-                return g;
-            }
-            case BALL:
-                return new Point2PointConstraint(a, b, Converter.toBullet(inA.position()),
-                        Converter.toBullet(inB.position()));
-            default:
-                throw new IllegalStateException("joint type " + plan.type());
-        }
-    }
-
-    /**
-     * Sets hinge limits so that they engage at the true angles. JBullet compares its limits with
-     * a fast atan2 approximation of the angle; passing that same approximation of our limits
-     * makes the two agree at the limit. Limits beyond ±180° cannot be expressed and are left
-     * out (the joint is then free).
-     */
-    static void setHingeLimit(HingeConstraint h, double lo, double hi) {
-        if (lo < -Math.PI || hi > Math.PI) {
-            return;
-        }
-        float flo = ScalarUtil.atan2Fast((float) Math.sin(lo), (float) Math.cos(lo));
-        float fhi = ScalarUtil.atan2Fast((float) Math.sin(hi), (float) Math.cos(hi));
-        if (!(fhi > flo)) {
-            // JBullet ignores a limit whose ends coincide: keep a hair's width (1e-5 rad)
-            fhi = flo + 1e-5f;
-        }
-        // softness 1: engage exactly at the limit (JBullet's default 0.9 engages at 90 %)
-        h.setLimit(flo, fhi, 1.0f, 0.3f, 1.0f);
-    }
-
 }

@@ -1,7 +1,6 @@
 package org.graspsim.physics;
 
-import com.bulletphysics.dynamics.constraintsolver.HingeConstraint;
-import com.bulletphysics.dynamics.constraintsolver.TypedConstraint;
+import org.graspsim.core.Checks;
 import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.world.JointPlan;
@@ -11,39 +10,54 @@ import org.graspsim.world.JointType;
  * A joint of the physics world. Its frame has z along the joint axis; {@code frameInParent}
  * and {@code frameInChild} place that frame in the two bodies' body frames.
  *
- * <p>The hinge angle is computed from the two bodies' transforms with atan2 (JBullet's own
- * {@code getHingeAngle} uses a fast approximation up to about 4° off), and unwrapped after
+ * <p>The hinge angle is computed from the two bodies' transforms with atan2 (engines' own
+ * hinge angles may use fast approximations, JBullet's up to about 4° off), and unwrapped after
  * every step so that it is continuous beyond ±180°.
  */
-public final class PhysicsJoint {
+public abstract class PhysicsJoint {
+    /** Internal torque units per N·m: 1 N·m = 1000 g · 10⁴ cm²/s² = 1e7 g·cm²/s². */
+    public static final double INTERNAL_TORQUE_PER_NEWTON_METRE = 1e7;
+
     private final JointPlan plan;
     private final PhysicsBody parent;
     private final PhysicsBody child;
     private final Pose frameInParent;
     private final Pose frameInChild;
-    private final TypedConstraint constraint;
     private final boolean kinematic;
     /** unwrapped hinge angle in radians, or slider position in cm, as of the last update */
     private double value;
     /** commanded position of a kinematic joint: rad for hinges, cm for sliders */
     private double kinematicPosition;
-    /** limits as given to JBullet: rad, or NaN when the joint has none */
+    /** limits as given to the engine: rad, or NaN when the joint has none */
     private double lowerLimit = Double.NaN;
     private double upperLimit = Double.NaN;
     /** the hinge motor as last commanded (for state snapshots) */
     private boolean motorOn;
+    /** rad/s */
     private double motorVelocity;
-    private double motorImpulse;
+    /** N·m */
+    private double motorTorque;
+    /** s */
+    private double motorStep;
 
-    PhysicsJoint(JointPlan plan, PhysicsBody parent, PhysicsBody child, Pose frameInParent,
-            Pose frameInChild, TypedConstraint constraint, boolean kinematic) {
+    /**
+     * Takes the joint's geometry.
+     *
+     * @param plan what it is made from
+     * @param parent the parent body
+     * @param child the child body
+     * @param frameInParent the joint frame (z the axis) in the parent's body frame, cm
+     * @param frameInChild the joint frame at the joint's zero position in the child's body frame
+     * @param kinematic whether its child is moved by forward kinematics
+     */
+    protected PhysicsJoint(JointPlan plan, PhysicsBody parent, PhysicsBody child,
+            Pose frameInParent, Pose frameInChild, boolean kinematic) {
         this.plan = plan;
         this.kinematic = kinematic;
         this.parent = parent;
         this.child = child;
         this.frameInParent = frameInParent;
         this.frameInChild = frameInChild;
-        this.constraint = constraint;
         this.value = plan.type() == JointType.HINGE ? rawAngle() : position();
         if (plan.type() == JointType.HINGE && plan.limit().isPresent()) {
             lowerLimit = Math.toRadians(plan.limit().get().lower());
@@ -99,25 +113,42 @@ public final class PhysicsJoint {
     }
 
     /**
-     * Drives a dynamic hinge with JBullet's angular motor (thesis 6.4.1).
+     * Drives a dynamic hinge with the engine's angular motor (thesis 6.4.1): the motor pulls
+     * the relative angular velocity towards the target with at most the given torque. Each
+     * engine converts the torque to what its solver clamps (JBullet: an impulse per solver
+     * iteration, τ·dt/iterations; Bullet 3's hinge: an impulse per step, τ·dt).
      *
      * @param targetVelocity rad/s, positive increases the angle
-     * @param maxImpulsePerIteration g·cm²/s; JBullet clamps the motor impulse per solver
-     *     iteration, so pass maxTorque·dt/iterations for a torque limit (jbullet-notes.md)
+     * @param maxTorque N·m, &ge; 0
+     * @param dt the step the motor acts over, s (&gt; 0)
+     * @throws IllegalStateException if the joint is not a dynamic hinge
      */
-    public void driveVelocity(double targetVelocity, double maxImpulsePerIteration) {
-        if (constraint instanceof HingeConstraint h) {
-            h.enableAngularMotor(true, (float) targetVelocity, (float) maxImpulsePerIteration);
-            motorOn = true;
-            motorVelocity = targetVelocity;
-            motorImpulse = maxImpulsePerIteration;
-            child.rigidBody().activate();
-        } else {
+    public final void driveVelocity(double targetVelocity, double maxTorque, double dt) {
+        Checks.finite(targetVelocity, "targetVelocity");
+        Checks.nonNegative(maxTorque, "maxTorque");
+        Checks.positive(dt, "dt");
+        if (!setMotor(true, targetVelocity, maxTorque, dt)) {
             throw new IllegalStateException("joint '" + name() + "' is a " + type().xmlName()
                     + (kinematic ? " driven kinematically" : "") + "; only dynamic hinges take a"
                     + " velocity motor");
         }
+        motorOn = true;
+        motorVelocity = targetVelocity;
+        motorTorque = maxTorque;
+        motorStep = dt;
     }
+
+    /**
+     * Sets the engine's hinge motor.
+     *
+     * @param on whether it drives
+     * @param targetVelocity rad/s
+     * @param maxTorque N·m
+     * @param dt s (0 when off)
+     * @return false if this joint has no motor (not a dynamic hinge)
+     */
+    protected abstract boolean setMotor(boolean on, double targetVelocity, double maxTorque,
+            double dt);
 
     /**
      * Applies a torque about the joint axis for the next step: +τ on the child, −τ on the parent.
@@ -132,35 +163,43 @@ public final class PhysicsJoint {
 
     /** Switches a hinge's motor off. */
     public void releaseMotor() {
-        if (constraint instanceof HingeConstraint h) {
-            h.enableAngularMotor(false, 0f, 0f);
+        if (setMotor(false, 0, 0, 0)) {
             motorOn = false;
             motorVelocity = 0;
-            motorImpulse = 0;
+            motorTorque = 0;
+            motorStep = 0;
         }
     }
 
-    /** The joint's state outside its bodies (state snapshots). */
+    /**
+     * The joint's state outside its bodies (state snapshots).
+     *
+     * @return the state
+     */
     PhysicsState.Joint state() {
         return new PhysicsState.Joint(name(), value, lowerLimit, upperLimit, motorOn,
-                motorVelocity, motorImpulse, kinematicPosition);
+                motorVelocity, motorTorque, motorStep, kinematicPosition);
     }
 
-    /** Restores {@link #state()}: limits and motor as they were given to JBullet. */
+    /**
+     * Restores {@link #state()}: angle, limits and motor as they were given to the engine.
+     *
+     * @param s the saved state
+     */
     void restore(PhysicsState.Joint s) {
         value = s.value();
         kinematicPosition = s.kinematicPosition();
-        if (constraint instanceof HingeConstraint h) {
-            if (!Double.isNaN(s.lowerLimit()) && !Double.isNaN(s.upperLimit())
-                    && (Double.compare(s.lowerLimit(), lowerLimit) != 0
-                            || Double.compare(s.upperLimit(), upperLimit) != 0)) {
-                setLimits(s.lowerLimit(), s.upperLimit());
-            }
-            h.enableAngularMotor(s.motorOn(), (float) s.motorVelocity(), (float) s.motorImpulse());
+        if (!Double.isNaN(s.lowerLimit()) && !Double.isNaN(s.upperLimit())
+                && (Double.compare(s.lowerLimit(), lowerLimit) != 0
+                        || Double.compare(s.upperLimit(), upperLimit) != 0)) {
+            setLimits(s.lowerLimit(), s.upperLimit());
         }
-        motorOn = s.motorOn();
-        motorVelocity = s.motorVelocity();
-        motorImpulse = s.motorImpulse();
+        if (setMotor(s.motorOn(), s.motorVelocity(), s.motorTorque(), s.motorStep())) {
+            motorOn = s.motorOn();
+            motorVelocity = s.motorVelocity();
+            motorTorque = s.motorTorque();
+            motorStep = s.motorStep();
+        }
     }
 
     /**
@@ -170,12 +209,20 @@ public final class PhysicsJoint {
      * @param upper rad, within ±pi, &ge; lower
      */
     public void setLimits(double lower, double upper) {
-        if (constraint instanceof HingeConstraint h) {
-            PhysicsBuilder.setHingeLimit(h, lower, upper);
+        if (applyLimits(lower, upper)) {
             lowerLimit = lower;
             upperLimit = upper;
         }
     }
+
+    /**
+     * Gives the engine a hinge's limits.
+     *
+     * @param lower rad
+     * @param upper rad
+     * @return false if this joint takes no limits (not a hinge with a constraint)
+     */
+    protected abstract boolean applyLimits(double lower, double upper);
 
     /**
      * The limits currently given to the physics, rad (hinges), NaN when none.
@@ -229,6 +276,24 @@ public final class PhysicsJoint {
      */
     public PhysicsBody child() {
         return child;
+    }
+
+    /**
+     * The joint frame in the parent's body frame.
+     *
+     * @return the frame (z along the joint axis), cm
+     */
+    public Pose frameInParent() {
+        return frameInParent;
+    }
+
+    /**
+     * The joint frame at the zero position in the child's body frame.
+     *
+     * @return the frame (z along the joint axis), cm
+     */
+    public Pose frameInChild() {
+        return frameInChild;
     }
 
     /**
@@ -294,11 +359,6 @@ public final class PhysicsJoint {
         value = raw + turns * 2 * Math.PI;
     }
 
-    /** Sets the unwrapped angle state (state restore). */
-    void restoreAngle(double radians) {
-        value = radians;
-    }
-
     /** The hinge angle in (-pi, pi] by atan2 in the parent's joint frame. */
     private double rawAngle() {
         Pose a = parentFrame();
@@ -309,7 +369,8 @@ public final class PhysicsJoint {
         return Math.atan2(xb.dot(ya), xb.dot(xa));
     }
 
-    TypedConstraint constraint() {
-        return constraint;
+    @Override
+    public String toString() {
+        return name();
     }
 }

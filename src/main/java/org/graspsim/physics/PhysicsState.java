@@ -1,20 +1,29 @@
 package org.graspsim.physics;
 
 import java.util.List;
+import java.util.Objects;
+import org.graspsim.world.PhysicsEngine;
 
 /**
- * The complete state of a physics world between two steps, in JBullet's own float values, so
- * that restoring it gives back exactly the numbers the engine had (thesis 4.1.7). Arrays are
- * stored as given (records compare them by reference: compare states field by field).
+ * The complete state of a physics world between two steps, labelled with the engine that wrote
+ * it (thesis 4.1.7). The neutral part (poses, velocities, joints) means the same on every
+ * engine; what an engine keeps beyond it (JBullet's interpolation transforms and activation,
+ * its contact cache) is carried as arrays whose layout that engine defines, so that restoring a
+ * state on its own engine gives back exactly the numbers it had. A state only continues on the
+ * engine that wrote it. Arrays are stored as given (records compare them by reference: compare
+ * states field by field).
  *
+ * @param engine the engine that captured it
  * @param bodies every body, in the world's creation order
  * @param joints every joint, in the world's creation order
- * @param manifolds the contact manifolds with their cached points, in the world's canonical
- *     manifold order
+ * @param manifolds the engine's contact cache, in its canonical order (empty when the engine
+ *     keeps none that can be restored)
  */
-public record PhysicsState(List<Body> bodies, List<Joint> joints, List<Manifold> manifolds) {
+public record PhysicsState(PhysicsEngine engine, List<Body> bodies, List<Joint> joints,
+        List<Manifold> manifolds) {
     /** Copies the lists. */
     public PhysicsState {
+        Objects.requireNonNull(engine, "engine");
         bodies = List.copyOf(bodies);
         joints = List.copyOf(joints);
         manifolds = List.copyOf(manifolds);
@@ -22,23 +31,24 @@ public record PhysicsState(List<Body> bodies, List<Joint> joints, List<Manifold>
 
     /** Floats per transform: the basis row by row (9), then the origin (3), cm. */
     public static final int TRANSFORM_FLOATS = 12;
+    /** Floats per velocity: linear (cm/s, 3) then angular (rad/s, 3), world frame. */
+    public static final int VELOCITY_FLOATS = 6;
 
     /**
      * One rigid body.
      *
      * @param name full name
-     * @param transform the world transform of the body frame ({@link #TRANSFORM_FLOATS})
-     * @param interpolationTransform JBullet's interpolation transform (same layout)
-     * @param velocity linear (cm/s) then angular (rad/s) velocity, world frame (6)
-     * @param interpolationVelocity JBullet's interpolation velocities (6)
+     * @param transform the world transform of the body frame ({@link #TRANSFORM_FLOATS}), the
+     *     engine's floats as they are
+     * @param velocity linear (cm/s) then angular (rad/s) velocity, world frame
+     *     ({@link #VELOCITY_FLOATS})
      * @param pendingTorques torques applied for the next step, in the order applied, 3 floats
      *     each, g·cm²/s²
-     * @param activation JBullet's activation state
-     * @param deactivationTime s the body has been nearly at rest
+     * @param engineFloats what else the engine keeps for the body (layout its own)
+     * @param engineInts likewise
      */
-    public record Body(String name, float[] transform, float[] interpolationTransform,
-            float[] velocity, float[] interpolationVelocity, List<float[]> pendingTorques,
-            int activation, float deactivationTime) {
+    public record Body(String name, float[] transform, float[] velocity,
+            List<float[]> pendingTorques, float[] engineFloats, int[] engineInts) {
         /** Copies the list. */
         public Body {
             pendingTorques = List.copyOf(pendingTorques);
@@ -54,15 +64,16 @@ public record PhysicsState(List<Body> bodies, List<Joint> joints, List<Manifold>
      * @param upperLimit likewise
      * @param motorOn whether the hinge's angular motor is on
      * @param motorVelocity its target velocity as last commanded, rad/s
-     * @param motorImpulse its impulse per solver iteration as last commanded, g·cm²/s
+     * @param motorTorque its torque limit as last commanded, N·m
+     * @param motorStep the step it was commanded for, s
      * @param kinematicPosition the commanded position of a kinematic joint, rad or cm
      */
     public record Joint(String name, double value, double lowerLimit, double upperLimit,
-            boolean motorOn, double motorVelocity, double motorImpulse,
+            boolean motorOn, double motorVelocity, double motorTorque, double motorStep,
             double kinematicPosition) {}
 
     /**
-     * A contact manifold of two bodies (JBullet's persistent contact cache).
+     * A contact manifold of two bodies (the engine's persistent contact cache).
      *
      * @param bodyA the manifold's first body
      * @param bodyB its second body
@@ -77,19 +88,11 @@ public record PhysicsState(List<Body> bodies, List<Joint> joints, List<Manifold>
         }
     }
 
-    /** Floats per contact point (see {@link Point#floats}). */
-    public static final int POINT_FLOATS = 27;
-    /** Ints per contact point (see {@link Point#ints}). */
-    public static final int POINT_INTS = 6;
-
     /**
-     * One cached contact point.
+     * One cached contact point, in the layout of the engine that wrote it.
      *
-     * @param floats localPointA (3), localPointB (3), positionWorldOnB (3), positionWorldOnA
-     *     (3), normalWorldOnB (3), distance, combinedFriction, combinedRestitution,
-     *     appliedImpulse, appliedImpulseLateral1, appliedImpulseLateral2, lateralFrictionDir1
-     *     (3), lateralFrictionDir2 (3)
-     * @param ints partId0, partId1, index0, index1, lifeTime, lateralFrictionInitialized (0/1)
+     * @param floats the point's floats
+     * @param ints the point's ints
      */
     public record Point(float[] floats, int[] ints) {}
 }

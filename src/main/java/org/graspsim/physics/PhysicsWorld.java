@@ -1,15 +1,7 @@
 package org.graspsim.physics;
 
-import com.bulletphysics.collision.broadphase.DbvtBroadphase;
-import com.bulletphysics.collision.dispatch.CollisionDispatcher;
-import com.bulletphysics.collision.dispatch.DefaultCollisionConfiguration;
-import com.bulletphysics.collision.narrowphase.ManifoldPoint;
-import com.bulletphysics.collision.narrowphase.PersistentManifold;
-import com.bulletphysics.dynamics.DiscreteDynamicsWorld;
-import com.bulletphysics.dynamics.RigidBody;
-import com.bulletphysics.dynamics.constraintsolver.SequentialImpulseConstraintSolver;
-import com.bulletphysics.dynamics.constraintsolver.SolverMode;
 import java.util.ArrayList;
+import java.util.Collection;
 import java.util.Collections;
 import java.util.HashSet;
 import java.util.LinkedHashMap;
@@ -17,54 +9,55 @@ import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
-import javax.vecmath.Vector3f;
 import org.graspsim.core.Checks;
 import org.graspsim.core.math.Vec3;
+import org.graspsim.world.PhysicsEngine;
 
 /**
- * A JBullet world built from an assembled world description. Owned by one thread: the first
- * thread that steps it; any other thread that steps it gets an {@link IllegalStateException}.
+ * A physics world built from an assembled world description, on one engine (the seam between
+ * graspsim and JBullet or native Bullet 3). Owned by one thread: the first thread that steps it;
+ * any other thread that steps it gets an {@link IllegalStateException}.
  *
- * <p>Each {@link #step(double)} runs exactly one internal JBullet step of the given length
- * ({@code stepSimulation(dt, 0)}), so our loop owns the fixed step (see jbullet-notes.md).
+ * <p>Each {@link #step(double)} runs exactly one internal engine step of the given length, so
+ * our loop owns the fixed step. Before it, every kinematic body is placed by forward kinematics
+ * (parents before children); after it, every hinge angle is unwrapped.
+ *
+ * <p>Units are the world file's: cm, g, s, rad (torques g·cm²/s², 1 N·m = 1e7).
  */
-public final class PhysicsWorld {
-    private final DiscreteDynamicsWorld dynamics;
-    private final CollisionDispatcher dispatcher;
+public abstract class PhysicsWorld {
+    private final PhysicsEngine engine;
     private final Map<String, PhysicsBody> bodies;
     private final Map<String, PhysicsJoint> joints;
     private final List<PhysicsJoint> kinematicOrder;
+    private final List<PhysicsBody> dynamicBodies;
     private volatile Thread owner;
     private int iterations;
-    /** wall time spent inside JBullet's stepSimulation, ns (for the benchmark's overhead) */
-    private long bulletNanos;
+    /** wall time spent inside the engine's own stepping, ns (for the benchmark's overhead) */
+    private long engineNanos;
 
-    PhysicsWorld(DiscreteDynamicsWorld dynamics, CollisionDispatcher dispatcher,
-            Map<String, PhysicsBody> bodies, Map<String, PhysicsJoint> joints, int iterations) {
-        this.dynamics = dynamics;
-        this.dispatcher = dispatcher;
+    /**
+     * Takes the engine's bodies and joints.
+     *
+     * @param engine which engine this is
+     * @param bodies every body by name, in creation order
+     * @param joints every joint by name, in creation order
+     */
+    protected PhysicsWorld(PhysicsEngine engine, Map<String, ? extends PhysicsBody> bodies,
+            Map<String, ? extends PhysicsJoint> joints) {
+        this.engine = engine;
         this.bodies = Collections.unmodifiableMap(new LinkedHashMap<>(bodies));
         this.joints = Collections.unmodifiableMap(new LinkedHashMap<>(joints));
-        this.kinematicOrder = kinematicOrder(joints.values());
-        setIterations(iterations);
-        // a fixed solver order keeps runs bit-identical and snapshots exact
-        dynamics.getSolverInfo().solverMode &= ~SolverMode.SOLVER_RANDMIZE_ORDER;
+        this.kinematicOrder = kinematicOrder(this.joints.values());
+        this.dynamicBodies = this.bodies.values().stream().filter(b -> !b.isStatic()).toList();
     }
 
     /**
-     * Creates the JBullet objects that every world needs.
+     * The engine this world runs on.
      *
-     * @param gravity cm/s²
-     * @return a new empty dynamics world and its dispatcher
+     * @return the engine
      */
-    static DiscreteDynamicsWorld newDynamicsWorld(Vec3 gravity, CollisionDispatcher[] dispatcherOut) {
-        DefaultCollisionConfiguration config = new DefaultCollisionConfiguration();
-        CollisionDispatcher dispatcher = new CollisionDispatcher(config);
-        DiscreteDynamicsWorld w = new CanonicalDynamicsWorld(dispatcher, new DbvtBroadphase(),
-                new SequentialImpulseConstraintSolver(), config);
-        w.setGravity(Converter.toBullet(gravity));
-        dispatcherOut[0] = dispatcher;
-        return w;
+    public PhysicsEngine engine() {
+        return engine;
     }
 
     /**
@@ -72,54 +65,133 @@ public final class PhysicsWorld {
      *
      * @param dt the step length in s (&gt; 0)
      */
-    public void step(double dt) {
+    public final void step(double dt) {
         checkThread();
         Checks.positive(dt, "dt");
         for (PhysicsJoint j : kinematicOrder) {
             j.child().moveKinematic(j.kinematicChildPose());
         }
         long t0 = System.nanoTime();
-        dynamics.stepSimulation((float) dt, 0);
-        bulletNanos += System.nanoTime() - t0;
-        for (PhysicsBody b : bodies.values()) {
-            b.forcesCleared();
-        }
+        stepEngine(dt);
+        engineNanos += System.nanoTime() - t0;
+        afterStep();
         for (PhysicsJoint j : joints.values()) {
             j.update();
         }
     }
 
     /**
-     * Captures the complete state between two steps: bodies, joints and the contact cache
-     * (thesis 4.1.7). Call it on the thread that owns the world.
+     * Runs exactly one engine step of length dt, nothing else.
      *
-     * @return the state, exact (JBullet's floats as they are)
+     * @param dt s
      */
-    public PhysicsState captureState() {
-        checkThread();
-        return PhysicsStates.capture(this);
+    protected abstract void stepEngine(double dt);
+
+    /** Bookkeeping after the engine's step (before the joints update); nothing by default. */
+    protected void afterStep() {}
+
+    /**
+     * Wall time spent inside the engine's own stepping (by {@link #step}) since the world was
+     * built.
+     *
+     * @return ns
+     */
+    public long engineNanos() {
+        return engineNanos;
     }
 
     /**
-     * Sets the complete state directly, without simulating towards it: bodies, joints, and the
-     * contact cache. To rebuild the cache, one collision detection pass runs at the restored
-     * poses (creating the broadphase pairs, collision algorithms and manifolds a world with
-     * this history would have), then every manifold's points are replaced by the saved ones.
+     * Steps the engine alone, without kinematic placement or joint bookkeeping (the benchmark's
+     * baseline).
      *
-     * @param state a state captured from a world built from the same description
-     * @return what could not be restored exactly (saved manifolds with points that have no
-     *     counterpart here), empty when everything was
-     * @throws IllegalArgumentException if the state's bodies or joints are not this world's
+     * @param dt s
      */
-    public List<String> restoreState(PhysicsState state) {
+    public void stepEngineOnly(double dt) {
         checkThread();
-        return PhysicsStates.restore(this, state);
+        stepEngine(dt);
+    }
+
+    /**
+     * Captures the complete state between two steps: bodies, joints and whatever the engine
+     * keeps between steps (thesis 4.1.7). Call it on the thread that owns the world.
+     *
+     * @return the state, exact on this engine, labelled with the engine
+     */
+    public final PhysicsState captureState() {
+        checkThread();
+        return capture();
+    }
+
+    /**
+     * Every joint's state outside its bodies, for an engine's {@link #capture}.
+     *
+     * @return in creation order
+     */
+    protected final List<PhysicsState.Joint> jointStatesForCapture() {
+        List<PhysicsState.Joint> out = new ArrayList<>();
+        for (PhysicsJoint j : joints.values()) {
+            out.add(j.state());
+        }
+        return out;
+    }
+
+    /**
+     * The engine's state capture.
+     *
+     * @return the state
+     */
+    protected abstract PhysicsState capture();
+
+    /**
+     * Sets the complete state directly, without simulating towards it.
+     *
+     * @param state a state captured from a world built from the same description on the same
+     *     engine
+     * @return what could not be restored exactly, empty when everything was
+     * @throws IllegalArgumentException if the state is another engine's, or its bodies or
+     *     joints are not this world's
+     */
+    public final List<String> restoreState(PhysicsState state) {
+        checkThread();
+        if (state.engine() != engine) {
+            throw new IllegalArgumentException("the state was captured on engine '"
+                    + state.engine() + "' but this world runs on '" + engine + "'; a state"
+                    + " only continues on the engine that wrote it");
+        }
+        checkNames("bodies", bodies.keySet(),
+                state.bodies().stream().map(PhysicsState.Body::name).toList());
+        checkNames("joints", joints.keySet(),
+                state.joints().stream().map(PhysicsState.Joint::name).toList());
+        for (PhysicsState.Joint j : state.joints()) {
+            joints.get(j.name()).restore(j);
+        }
+        return restore(state);
+    }
+
+    /**
+     * The engine's state restore (the joints' own state is already restored).
+     *
+     * @param state a state of this engine whose names were checked
+     * @return what could not be restored exactly
+     */
+    protected abstract List<String> restore(PhysicsState state);
+
+    private static void checkNames(String what, Set<String> here, List<String> saved) {
+        if (!here.equals(Set.copyOf(saved)) || here.size() != saved.size()) {
+            List<String> missing = new ArrayList<>(saved);
+            missing.removeAll(here);
+            List<String> extra = new ArrayList<>(here);
+            extra.removeAll(saved);
+            throw new IllegalArgumentException("the state's " + what + " are not this world's:"
+                    + (missing.isEmpty() ? "" : " not in the world: " + missing)
+                    + (extra.isEmpty() ? "" : " not in the state: " + extra));
+        }
     }
 
     /** Kinematic joints ordered so that every parent body is placed before its children. */
-    private static List<PhysicsJoint> kinematicOrder(java.util.Collection<PhysicsJoint> all) {
+    private static List<PhysicsJoint> kinematicOrder(Collection<PhysicsJoint> all) {
         List<PhysicsJoint> pending = new ArrayList<>();
-        java.util.Set<String> kinematicChildren = new java.util.HashSet<>();
+        Set<String> kinematicChildren = new HashSet<>();
         for (PhysicsJoint j : all) {
             if (j.child().isKinematic()) {
                 pending.add(j);
@@ -127,7 +199,7 @@ public final class PhysicsWorld {
             }
         }
         List<PhysicsJoint> order = new ArrayList<>();
-        java.util.Set<String> placed = new java.util.HashSet<>();
+        Set<String> placed = new HashSet<>();
         while (!pending.isEmpty()) {
             boolean progress = false;
             for (var it = pending.iterator(); it.hasNext(); ) {
@@ -148,34 +220,22 @@ public final class PhysicsWorld {
     }
 
     /**
-     * Wall time spent inside JBullet's own stepping since the world was built.
-     *
-     * @return ns
-     */
-    public long bulletNanos() {
-        return bulletNanos;
-    }
-
-    /**
-     * Steps JBullet alone, without our joint bookkeeping (the benchmark's baseline).
-     *
-     * @param dt s
-     */
-    public void stepBare(double dt) {
-        checkThread();
-        dynamics.stepSimulation((float) dt, 0);
-    }
-
-    /**
      * Sets the constraint solver's iterations per step.
      *
      * @param n 1..1000
      */
-    public void setIterations(int n) {
+    public final void setIterations(int n) {
         Checks.inRange(n, 1, 1000, "iterations");
-        dynamics.getSolverInfo().numIterations = n;
+        applyIterations(n);
         iterations = n;
     }
+
+    /**
+     * Gives the engine's solver its iterations.
+     *
+     * @param n 1..1000, checked
+     */
+    protected abstract void applyIterations(int n);
 
     /**
      * The constraint solver's iterations per step.
@@ -227,33 +287,9 @@ public final class PhysicsWorld {
     /**
      * The contact points of the last step.
      *
-     * @return every point of every manifold between two named bodies
+     * @return every point between two named bodies
      */
-    public List<Contact> contacts() {
-        List<Contact> out = new ArrayList<>();
-        Vector3f a = new Vector3f();
-        Vector3f b = new Vector3f();
-        Vector3f n = new Vector3f();
-        int count = dispatcher.getNumManifolds();
-        for (int i = 0; i < count; i++) {
-            PersistentManifold m = dispatcher.getManifoldByIndexInternal(i);
-            PhysicsBody ba = owner(m.getBody0());
-            PhysicsBody bb = owner(m.getBody1());
-            if (ba == null || bb == null) {
-                continue;
-            }
-            for (int k = 0; k < m.getNumContacts(); k++) {
-                ManifoldPoint p = m.getContactPoint(k);
-                p.getPositionWorldOnA(a);
-                p.getPositionWorldOnB(b);
-                n.set(p.normalWorldOnB);
-                out.add(new Contact(ba.name(), bb.name(), Converter.toVec3(a),
-                        Converter.toVec3(b), Converter.toVec3(n), p.getDistance(),
-                        p.appliedImpulse));
-            }
-        }
-        return out;
-    }
+    public abstract List<Contact> contacts();
 
     /**
      * The bodies a body touches in the last step: those sharing a contact point with it whose
@@ -283,14 +319,7 @@ public final class PhysicsWorld {
      *
      * @return the count
      */
-    public int contactCount() {
-        int total = 0;
-        int count = dispatcher.getNumManifolds();
-        for (int i = 0; i < count; i++) {
-            total += dispatcher.getManifoldByIndexInternal(i).getNumContacts();
-        }
-        return total;
-    }
+    public abstract int contactCount();
 
     /**
      * Finds a dynamic body whose state is no longer finite or that left the region
@@ -300,19 +329,8 @@ public final class PhysicsWorld {
      * @return the first such body
      */
     public Optional<PhysicsBody> findDiverged(double bound) {
-        Vector3f v = new Vector3f();
-        for (PhysicsBody b : bodies.values()) {
-            if (b.isStatic()) {
-                continue;
-            }
-            RigidBody rb = b.rigidBody();
-            rb.getCenterOfMassPosition(v);
-            boolean bad = !(Math.abs(v.x) < bound && Math.abs(v.y) < bound && Math.abs(v.z) < bound);
-            rb.getLinearVelocity(v);
-            bad |= !Float.isFinite(v.x) || !Float.isFinite(v.y) || !Float.isFinite(v.z);
-            rb.getAngularVelocity(v);
-            bad |= !Float.isFinite(v.x) || !Float.isFinite(v.y) || !Float.isFinite(v.z);
-            if (bad) {
+        for (PhysicsBody b : dynamicBodies) {
+            if (b.divergedBeyond(bound)) {
                 return Optional.of(b);
             }
         }
@@ -326,31 +344,42 @@ public final class PhysicsWorld {
      * @param to the ray's end, world frame, cm
      * @return the nearest hit between the two points, if any
      */
-    public Optional<RayHit> pick(Vec3 from, Vec3 to) {
+    public final Optional<RayHit> pick(Vec3 from, Vec3 to) {
         checkThread();
-        Vector3f a = Converter.toBullet(from);
-        Vector3f b = Converter.toBullet(to);
-        com.bulletphysics.collision.dispatch.CollisionWorld.ClosestRayResultCallback hit =
-                new com.bulletphysics.collision.dispatch.CollisionWorld.ClosestRayResultCallback(
-                        a, b);
-        dynamics.rayTest(a, b, hit);
-        if (!hit.hasHit()) {
-            return Optional.empty();
-        }
-        PhysicsBody body = owner(hit.collisionObject);
-        if (body == null) {
-            return Optional.empty();
-        }
-        Vec3 n = Converter.toVec3(hit.hitNormalWorld);
-        return Optional.of(new RayHit(body.name(), Converter.toVec3(hit.hitPointWorld),
-                n.length() > 0 ? n.normalized() : n, hit.closestHitFraction,
-                !body.isStatic() && !body.isKinematic()));
+        return castRay(from, to);
     }
 
-    private PhysicsBody owner(Object collisionObject) {
-        Object user = ((com.bulletphysics.collision.dispatch.CollisionObject) collisionObject)
-                .getUserPointer();
-        return user instanceof PhysicsBody pb ? pb : null;
+    /**
+     * The engine's ray cast.
+     *
+     * @param from world frame, cm
+     * @param to world frame, cm
+     * @return the nearest hit of a named body
+     */
+    protected abstract Optional<RayHit> castRay(Vec3 from, Vec3 to);
+
+    /**
+     * Adds a temporary point-to-point constraint pulling a body's point to a target (see
+     * {@link BodyDragger}); the body is kept awake while held.
+     *
+     * @param body a dynamic body of this world
+     * @param pivotInBody the held point in the body frame, cm
+     * @param target where it is pulled to, world frame, cm
+     * @return the constraint
+     */
+    protected abstract DragConstraint addDrag(PhysicsBody body, Vec3 pivotInBody, Vec3 target);
+
+    /** A temporary point-to-point constraint between a body and the world. */
+    protected interface DragConstraint {
+        /**
+         * Moves the point the body is pulled to.
+         *
+         * @param target world frame, cm
+         */
+        void moveTo(Vec3 target);
+
+        /** Removes the constraint and leaves the body to the physics. */
+        void release();
     }
 
     /**
@@ -358,7 +387,7 @@ public final class PhysicsWorld {
      *
      * @throws IllegalStateException when another thread owns the world
      */
-    void checkThread() {
+    protected final void checkThread() {
         Thread t = owner;
         if (t == null) {
             owner = Thread.currentThread();
@@ -367,17 +396,5 @@ public final class PhysicsWorld {
                     + t.getName() + "' but was used from '"
                     + Thread.currentThread().getName() + "'; other threads send commands");
         }
-    }
-
-    DiscreteDynamicsWorld dynamics() {
-        return dynamics;
-    }
-
-    CanonicalDynamicsWorld canonical() {
-        return (CanonicalDynamicsWorld) dynamics;
-    }
-
-    PhysicsBody ownerOf(Object collisionObject) {
-        return owner(collisionObject);
     }
 }

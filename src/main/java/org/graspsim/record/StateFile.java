@@ -23,6 +23,7 @@ import org.graspsim.core.SafeXml;
 import org.graspsim.core.SourceLocation;
 import org.graspsim.physics.PhysicsState;
 import org.graspsim.sim.Simulator;
+import org.graspsim.world.PhysicsEngine;
 
 /**
  * State snapshots as XML. Every number is written in Java's shortest round-trip form for its
@@ -30,24 +31,26 @@ import org.graspsim.sim.Simulator;
  * saved.
  *
  * <pre>{@code
- * <state version="1" world="worlds/default.xml">
+ * <state version="2" engine="jbullet" world="worlds/default.xml">
  *   <simulator timestep="0.002" basetime="0.0" basesteps="0" steps="500" pending="0.0"
  *       iterations="80"/>
- *   <body name="cube" t="12 floats" it="12 floats" v="6 floats" iv="6 floats"
- *       activation="1" deactivation="0.0"><torque v="3 floats"/></body>
+ *   <body name="cube" t="12 floats" v="6 floats" ef="engine floats" ei="engine ints">
+ *       <torque v="3 floats"/></body>
  *   <joint name="arm/J1" value="0.1" lower="NaN" upper="NaN" motor="true" mv="0.0"
- *       mi="4.0E-4" kinematic="0.0"/>
+ *       mt="4.0" ms="0.002" kinematic="0.0"/>
  *   <device kind="sensor" name="arm/J1angle" state="..."/>
- *   <manifold a="cube" b="floor" ordinal="0"><point f="27 floats" i="6 ints"/></manifold>
+ *   <manifold a="cube" b="floor" ordinal="0"><point f="floats" i="ints"/></manifold>
  * </state>
  * }</pre>
  *
  * Transforms: the basis row by row, then the origin (cm); velocities linear (cm/s) then angular
- * (rad/s); the point layout is {@link PhysicsState.Point}'s.
+ * (rad/s); motor torque N·m, step s. The engine that wrote the file is named on the root: what
+ * it keeps beyond poses and velocities ({@code ef}, {@code ei}, the manifolds' points) has its
+ * layout, and only that engine continues from the file (see {@link PhysicsState}).
  */
 public final class StateFile {
     /** The snapshot format version. */
-    public static final int VERSION = 1;
+    public static final int VERSION = 2;
 
     private StateFile() {}
 
@@ -102,6 +105,7 @@ public final class StateFile {
             x.writeCharacters("\n");
             x.writeStartElement("state");
             x.writeAttribute("version", Integer.toString(VERSION));
+            x.writeAttribute("engine", s.physics().engine().xmlName());
             x.writeAttribute("world", s.world());
             Simulator.Clock c = s.clock();
             line();
@@ -117,11 +121,9 @@ public final class StateFile {
                 x.writeStartElement("body");
                 x.writeAttribute("name", b.name());
                 x.writeAttribute("t", floats(b.transform()));
-                x.writeAttribute("it", floats(b.interpolationTransform()));
                 x.writeAttribute("v", floats(b.velocity()));
-                x.writeAttribute("iv", floats(b.interpolationVelocity()));
-                x.writeAttribute("activation", Integer.toString(b.activation()));
-                x.writeAttribute("deactivation", Float.toString(b.deactivationTime()));
+                x.writeAttribute("ef", floats(b.engineFloats()));
+                x.writeAttribute("ei", ints(b.engineInts()));
                 for (float[] t : b.pendingTorques()) {
                     x.writeEmptyElement("torque");
                     x.writeAttribute("v", floats(t));
@@ -137,7 +139,8 @@ public final class StateFile {
                 x.writeAttribute("upper", Double.toString(j.upperLimit()));
                 x.writeAttribute("motor", Boolean.toString(j.motorOn()));
                 x.writeAttribute("mv", Double.toString(j.motorVelocity()));
-                x.writeAttribute("mi", Double.toString(j.motorImpulse()));
+                x.writeAttribute("mt", Double.toString(j.motorTorque()));
+                x.writeAttribute("ms", Double.toString(j.motorStep()));
                 x.writeAttribute("kinematic", Double.toString(j.kinematicPosition()));
             }
             devices("sensor", s.sensors());
@@ -153,11 +156,7 @@ public final class StateFile {
                     x.writeCharacters("\n    ");
                     x.writeEmptyElement("point");
                     x.writeAttribute("f", floats(p.floats()));
-                    StringBuilder b = new StringBuilder();
-                    for (int i : p.ints()) {
-                        b.append(b.length() == 0 ? "" : " ").append(i);
-                    }
-                    x.writeAttribute("i", b.toString());
+                    x.writeAttribute("i", ints(p.ints()));
                 }
                 x.writeCharacters("\n  ");
                 x.writeEndElement();
@@ -194,12 +193,21 @@ public final class StateFile {
             }
             return b.toString();
         }
+
+        private static String ints(int[] v) {
+            StringBuilder b = new StringBuilder();
+            for (int i = 0; i < v.length; i++) {
+                b.append(i == 0 ? "" : " ").append(v[i]);
+            }
+            return b.toString();
+        }
     }
 
     private static final class Reader {
         private final Path file;
         private final XMLStreamReader x;
         private String world;
+        private PhysicsEngine engine;
         private Simulator.Clock clock;
         private int iterations;
         private final List<PhysicsState.Body> bodies = new ArrayList<>();
@@ -225,6 +233,9 @@ public final class StateFile {
                 throw error("state file version " + attr("version") + "; this graspsim reads"
                         + " version " + VERSION);
             }
+            String engineName = attr("engine");
+            engine = PhysicsEngine.byName(engineName).orElseThrow(() -> error("engine '"
+                    + engineName + "'; this graspsim knows " + PhysicsEngine.names()));
             world = attr("world");
             while (next()) {
                 switch (x.getLocalName()) {
@@ -236,7 +247,7 @@ public final class StateFile {
                     case "body" -> body();
                     case "joint" -> joints.add(new PhysicsState.Joint(attr("name"), dbl("value"),
                             dbl("lower"), dbl("upper"), Boolean.parseBoolean(attr("motor")),
-                            dbl("mv"), dbl("mi"), dbl("kinematic")));
+                            dbl("mv"), dbl("mt"), dbl("ms"), dbl("kinematic")));
                     case "device" -> device();
                     case "manifold" -> manifold();
                     default -> throw error("unexpected <" + x.getLocalName() + "> in <state>");
@@ -246,7 +257,7 @@ public final class StateFile {
                 throw error("the state lacks <simulator>");
             }
             return new StateSnapshot(world, clock, iterations,
-                    new PhysicsState(bodies, joints, manifolds), devices.get("sensor"),
+                    new PhysicsState(engine, bodies, joints, manifolds), devices.get("sensor"),
                     devices.get("actuator"), devices.get("coupling"));
         }
 
@@ -263,11 +274,9 @@ public final class StateFile {
         private void body() throws XMLStreamException {
             String name = attr("name");
             float[] t = floats("t", PhysicsState.TRANSFORM_FLOATS);
-            float[] it = floats("it", PhysicsState.TRANSFORM_FLOATS);
-            float[] v = floats("v", 6);
-            float[] iv = floats("iv", 6);
-            int activation = (int) lng("activation");
-            float deactivation = floats("deactivation", 1)[0];
+            float[] v = floats("v", PhysicsState.VELOCITY_FLOATS);
+            float[] ef = floats("ef", -1);
+            int[] ei = ints("ei");
             List<float[]> torques = new ArrayList<>();
             while (x.hasNext()) {
                 int ev = x.next();
@@ -282,8 +291,7 @@ public final class StateFile {
                     x.next(); // its end
                 }
             }
-            bodies.add(new PhysicsState.Body(name, t, it, v, iv, torques, activation,
-                    deactivation));
+            bodies.add(new PhysicsState.Body(name, t, v, torques, ef, ei));
         }
 
         private void device() {
@@ -317,17 +325,7 @@ public final class StateFile {
                     if (!x.getLocalName().equals("point")) {
                         throw error("unexpected <" + x.getLocalName() + "> in <manifold>");
                     }
-                    float[] f = floats("f", PhysicsState.POINT_FLOATS);
-                    String[] parts = attr("i").trim().split(" ");
-                    if (parts.length != PhysicsState.POINT_INTS) {
-                        throw error("a <point> has " + PhysicsState.POINT_INTS + " ints, found '"
-                                + attr("i") + "'");
-                    }
-                    int[] ints = new int[parts.length];
-                    for (int i = 0; i < ints.length; i++) {
-                        ints[i] = (int) parseLong(parts[i]);
-                    }
-                    points.add(new PhysicsState.Point(f, ints));
+                    points.add(new PhysicsState.Point(floats("f", -1), ints("i")));
                 }
             }
             manifolds.add(new PhysicsState.Manifold(a, b, ordinal, points));
@@ -349,13 +347,15 @@ public final class StateFile {
             return parseLong(attr(name));
         }
 
+        /** A list of floats; count -1 takes any number (an engine's own layout). */
         private float[] floats(String name, int count) {
-            String[] parts = attr(name).trim().split(" ");
-            if (parts.length != count) {
+            String text = attr(name).trim();
+            String[] parts = text.isEmpty() ? new String[0] : text.split(" ");
+            if (count >= 0 && parts.length != count) {
                 throw error(name + "=\"" + attr(name) + "\" must be " + count + " numbers");
             }
-            float[] f = new float[count];
-            for (int i = 0; i < count; i++) {
+            float[] f = new float[parts.length];
+            for (int i = 0; i < parts.length; i++) {
                 try {
                     f[i] = Float.parseFloat(parts[i]);
                 } catch (NumberFormatException e) {
@@ -363,6 +363,20 @@ public final class StateFile {
                 }
             }
             return f;
+        }
+
+        private int[] ints(String name) {
+            String text = attr(name).trim();
+            String[] parts = text.isEmpty() ? new String[0] : text.split(" ");
+            int[] v = new int[parts.length];
+            for (int i = 0; i < parts.length; i++) {
+                long l = parseLong(parts[i]);
+                if (l != (int) l) {
+                    throw error("'" + parts[i] + "' is out of the int range");
+                }
+                v[i] = (int) l;
+            }
+            return v;
         }
 
         private double parseDouble(String s) {

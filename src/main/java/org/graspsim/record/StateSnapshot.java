@@ -82,6 +82,12 @@ public record StateSnapshot(String world, Simulator.Clock clock, int iterations,
      */
     public List<String> restore(SimulatedWorld w, Path source) {
         List<Problem> problems = new ArrayList<>();
+        if (physics.engine() != w.physics().engine()) {
+            throw new InputFileException(SourceLocation.of(source), "the snapshot was written by"
+                    + " the " + physics.engine() + " engine but this world runs on "
+                    + w.physics().engine() + "; a snapshot only continues on the engine that"
+                    + " wrote it: run with --engine " + physics.engine());
+        }
         Devices d = w.devices();
         Map<String, LiveSensor> liveSensors = new LinkedHashMap<>();
         d.sensors().forEach((k, v) -> {

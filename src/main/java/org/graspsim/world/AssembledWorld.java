@@ -23,6 +23,27 @@ public record AssembledWorld(
     }
 
     /**
+     * The same world on another physics engine (the command line's {@code --engine}).
+     *
+     * @param engine the engine
+     * @return a copy whose configuration names that engine
+     */
+    public AssembledWorld withEngine(PhysicsEngine engine) {
+        WorldDescription d = description;
+        return new AssembledWorld(new WorldDescription(d.file(), d.config().withEngine(engine),
+                d.prototypes(), d.instances(), d.pose()), bodies, joints, devices);
+    }
+
+    /**
+     * The physics engine the world runs on.
+     *
+     * @return the configuration's engine
+     */
+    public PhysicsEngine engine() {
+        return description.config().engine();
+    }
+
+    /**
      * The simulation configuration.
      *
      * @return the world's configuration block

@@ -11,9 +11,11 @@ import org.graspsim.core.math.Vec3;
  * @param iterations constraint solver iterations per step (default 80)
  * @param camera the initial camera
  * @param colours display colour per prototype name (prototypes not named get a default)
+ * @param engine the physics engine (default {@link PhysicsEngine#JBULLET})
  */
 public record SimulationConfig(
-        Vec3 gravity, double timestep, int iterations, Camera camera, Map<String, Colour> colours) {
+        Vec3 gravity, double timestep, int iterations, Camera camera, Map<String, Colour> colours,
+        PhysicsEngine engine) {
     /** Default gravity, cm/s². */
     public static final Vec3 DEFAULT_GRAVITY = new Vec3(0, -981, 0);
     /** Default timestep, s. */
@@ -24,6 +26,31 @@ public record SimulationConfig(
     /** Copies the map. */
     public SimulationConfig {
         colours = Map.copyOf(colours);
+        java.util.Objects.requireNonNull(engine, "engine");
+    }
+
+    /**
+     * A configuration on the default engine (JBullet).
+     *
+     * @param gravity cm/s², world frame
+     * @param timestep s
+     * @param iterations solver iterations per step
+     * @param camera the initial camera
+     * @param colours display colour per prototype name
+     */
+    public SimulationConfig(Vec3 gravity, double timestep, int iterations, Camera camera,
+            Map<String, Colour> colours) {
+        this(gravity, timestep, iterations, camera, colours, PhysicsEngine.JBULLET);
+    }
+
+    /**
+     * The same configuration on another engine.
+     *
+     * @param other the engine
+     * @return the copy
+     */
+    public SimulationConfig withEngine(PhysicsEngine other) {
+        return new SimulationConfig(gravity, timestep, iterations, camera, colours, other);
     }
 
     /**

@@ -6,8 +6,8 @@ import org.graspsim.physics.PhysicsJoint;
 
 /**
  * A dynamic motor on a hinge (thesis 6.4.1): a target velocity with a maximum torque, realised
- * with JBullet's angular motor. JBullet clamps the motor impulse per solver iteration, so the
- * impulse passed is τmax·dt/iterations and is recomputed every step (the iterations may change).
+ * with the engine's angular motor ({@link PhysicsJoint#driveVelocity}, in rad/s, N·m and the
+ * step; the engine converts the torque to what its solver clamps).
  * The thesis's friction emulation (the angle change times a negative factor added to the target
  * velocity) is optional; viscous joint damping (a torque −c·ω between the two links) models
  * friction physically.
@@ -65,7 +65,7 @@ public final class DynamicMotor implements Actuator {
     @Override
     public void apply(double dt, int iterations) {
         double v = model.targetVelocity(command, Math.toDegrees(joint.angle()), dt);
-        joint.driveVelocity(v, model.impulsePerIteration(dt, iterations));
+        joint.driveVelocity(v, model.maxTorque(), dt);
         if (damping > 0) {
             joint.applyTorque(-damping * DynamicMotorModel.INTERNAL_TORQUE_PER_NEWTON_METRE
                     * joint.angularVelocity());

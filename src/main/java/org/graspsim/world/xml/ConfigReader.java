@@ -5,6 +5,7 @@ import java.util.Map;
 import java.util.Optional;
 import org.graspsim.core.SourceLocation;
 import org.graspsim.core.math.Vec3;
+import org.graspsim.world.PhysicsEngine;
 import org.graspsim.world.SimulationConfig;
 
 /** Reads the {@code <config>} block (thesis 6.1.1). */
@@ -35,13 +36,15 @@ final class ConfigReader {
      * @return the configuration (with defaults where a value has a problem; they are reported)
      */
     Result read(XmlElement c) {
-        values.noRepeats(c, "gravity", "timestep", "iterations", "camera");
+        values.noRepeats(c, "gravity", "timestep", "iterations", "camera", "engine");
         Vec3 gravity = values.single(c, "gravity").flatMap(values::vec3)
                 .orElse(SimulationConfig.DEFAULT_GRAVITY);
         double timestep = values.single(c, "timestep").flatMap(this::timestep)
                 .orElse(SimulationConfig.DEFAULT_TIMESTEP);
         int iterations = values.single(c, "iterations").flatMap(this::iterations)
                 .orElse(SimulationConfig.DEFAULT_ITERATIONS);
+        PhysicsEngine engine = values.single(c, "engine").flatMap(this::engine)
+                .orElse(PhysicsEngine.JBULLET);
         SimulationConfig.Camera camera = values.single(c, "camera").map(this::camera)
                 .orElse(SimulationConfig.Camera.DEFAULT);
         Map<String, SimulationConfig.Colour> colours = new LinkedHashMap<>();
@@ -64,7 +67,8 @@ final class ConfigReader {
             colour(e).ifPresent(col -> colours.put(prototype.get(), col));
         }
         return new Result(
-                new SimulationConfig(gravity, timestep, iterations, camera, colours), refs);
+                new SimulationConfig(gravity, timestep, iterations, camera, colours, engine),
+                refs);
     }
 
     private Optional<Double> timestep(XmlElement e) {
@@ -86,6 +90,16 @@ final class ConfigReader {
             return Optional.empty();
         }
         return v;
+    }
+
+    private Optional<PhysicsEngine> engine(XmlElement e) {
+        String text = e.text().strip();
+        Optional<PhysicsEngine> engine = PhysicsEngine.byName(text);
+        if (engine.isEmpty()) {
+            values.error(e.where(), "<engine> is '" + text + "'; it must be one of "
+                    + PhysicsEngine.names() + " (default " + PhysicsEngine.JBULLET + ")");
+        }
+        return engine;
     }
 
     private SimulationConfig.Camera camera(XmlElement e) {

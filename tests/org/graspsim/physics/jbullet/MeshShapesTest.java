@@ -1,4 +1,4 @@
-package org.graspsim.physics;
+package org.graspsim.physics.jbullet;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;

@@ -1,4 +1,4 @@
-package org.graspsim.physics;
+package org.graspsim.physics.jbullet;
 
 import com.bulletphysics.linearmath.Transform;
 import javax.vecmath.Matrix3f;

@@ -1,4 +1,4 @@
-package org.graspsim.physics;
+package org.graspsim.physics.jbullet;
 
 import com.bulletphysics.collision.narrowphase.ManifoldPoint;
 import com.bulletphysics.collision.narrowphase.PersistentManifold;
@@ -8,27 +8,38 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 import javax.vecmath.Vector3f;
+import org.graspsim.physics.PhysicsState;
+import org.graspsim.world.PhysicsEngine;
 
-/** Capturing and restoring a {@link PhysicsWorld}'s exact state (thesis 4.1.7). */
-final class PhysicsStates {
-    private PhysicsStates() {}
+/**
+ * Capturing and restoring a JBullet world's exact state (thesis 4.1.7). Beyond the neutral
+ * transform and velocities, a body keeps ({@link PhysicsState.Body#engineFloats}) its
+ * interpolation transform (12), interpolation velocities (6) and deactivation time (1), and
+ * ({@link PhysicsState.Body#engineInts}) its activation state; a contact point is {@value
+ * #POINT_FLOATS} floats and {@value #POINT_INTS} ints (see {@link #point}).
+ */
+final class JBulletStates {
+    /** Floats per contact point. */
+    static final int POINT_FLOATS = 27;
+    /** Ints per contact point. */
+    static final int POINT_INTS = 6;
+    /** Engine floats per body. */
+    static final int BODY_FLOATS = PhysicsState.TRANSFORM_FLOATS + 6 + 1;
 
-    static PhysicsState capture(PhysicsWorld w) {
+    private JBulletStates() {}
+
+    static PhysicsState capture(JBulletWorld w, List<PhysicsState.Joint> joints) {
         List<PhysicsState.Body> bodies = new ArrayList<>();
-        for (PhysicsBody b : w.bodies().values()) {
+        for (JBulletBody b : w.jbulletBodies()) {
             bodies.add(body(b));
         }
-        List<PhysicsState.Joint> joints = new ArrayList<>();
-        for (PhysicsJoint j : w.joints().values()) {
-            joints.add(j.state());
-        }
+
         List<PhysicsState.Manifold> manifolds = new ArrayList<>();
         Map<String, Integer> ordinals = new HashMap<>();
         for (PersistentManifold m : w.canonical().canonicalManifolds()) {
-            PhysicsBody a = w.ownerOf(m.getBody0());
-            PhysicsBody b = w.ownerOf(m.getBody1());
+            JBulletBody a = w.ownerOf(m.getBody0());
+            JBulletBody b = w.ownerOf(m.getBody1());
             if (a == null || b == null) {
                 continue;
             }
@@ -42,28 +53,29 @@ final class PhysicsStates {
             }
             manifolds.add(new PhysicsState.Manifold(a.name(), b.name(), ordinal, points));
         }
-        return new PhysicsState(bodies, joints, manifolds);
+        return new PhysicsState(PhysicsEngine.JBULLET, bodies, joints, manifolds);
     }
 
-    private static PhysicsState.Body body(PhysicsBody b) {
+    private static PhysicsState.Body body(JBulletBody b) {
         RigidBody rb = b.rigidBody();
         Transform t = new Transform();
         Vector3f v = new Vector3f();
         float[] transform = floats(rb.getWorldTransform(t));
-        float[] interpolation = floats(rb.getInterpolationWorldTransform(t));
-        float[] velocity = new float[6];
+        float[] velocity = new float[PhysicsState.VELOCITY_FLOATS];
         put(velocity, 0, rb.getLinearVelocity(v));
         put(velocity, 3, rb.getAngularVelocity(v));
-        float[] interpolationVelocity = new float[6];
-        put(interpolationVelocity, 0, rb.getInterpolationLinearVelocity(v));
-        put(interpolationVelocity, 3, rb.getInterpolationAngularVelocity(v));
-        return new PhysicsState.Body(b.name(), transform, interpolation, velocity,
-                interpolationVelocity, b.pendingTorques(), rb.getActivationState(),
-                rb.getDeactivationTime());
+        float[] extra = new float[BODY_FLOATS];
+        System.arraycopy(floats(rb.getInterpolationWorldTransform(t)), 0, extra, 0,
+                PhysicsState.TRANSFORM_FLOATS);
+        put(extra, 12, rb.getInterpolationLinearVelocity(v));
+        put(extra, 15, rb.getInterpolationAngularVelocity(v));
+        extra[18] = rb.getDeactivationTime();
+        return new PhysicsState.Body(b.name(), transform, velocity, b.pendingTorques(), extra,
+                new int[] {rb.getActivationState()});
     }
 
     private static PhysicsState.Point point(ManifoldPoint p) {
-        float[] f = new float[PhysicsState.POINT_FLOATS];
+        float[] f = new float[POINT_FLOATS];
         put(f, 0, p.localPointA);
         put(f, 3, p.localPointB);
         put(f, 6, p.positionWorldOnB);
@@ -82,33 +94,37 @@ final class PhysicsStates {
         return new PhysicsState.Point(f, i);
     }
 
-    static List<String> restore(PhysicsWorld w, PhysicsState s) {
-        check("bodies", w.bodies().keySet(), s.bodies().stream().map(PhysicsState.Body::name)
-                .toList());
-        check("joints", w.joints().keySet(), s.joints().stream().map(PhysicsState.Joint::name)
-                .toList());
-        for (PhysicsState.Joint j : s.joints()) {
-            w.joints().get(j.name()).restore(j);
+    static List<String> restore(JBulletWorld w, PhysicsState s) {
+        for (PhysicsState.Body b : s.bodies()) {
+            checkLayout(b);
+        }
+        for (PhysicsState.Manifold m : s.manifolds()) {
+            for (PhysicsState.Point p : m.points()) {
+                if (p.floats().length != POINT_FLOATS || p.ints().length != POINT_INTS) {
+                    throw new IllegalArgumentException("a JBullet contact point has "
+                            + POINT_FLOATS + " floats and " + POINT_INTS + " ints, found "
+                            + p.floats().length + " and " + p.ints().length + " (" + m.bodyA()
+                            + " / " + m.bodyB() + ")");
+                }
+            }
         }
         for (PhysicsState.Body b : s.bodies()) {
-            restore(w.bodies().get(b.name()), b);
+            restore((JBulletBody) w.bodies().get(b.name()), b);
         }
         return restoreContacts(w, s.manifolds());
     }
 
-    private static void check(String what, Set<String> here, List<String> saved) {
-        if (!here.equals(Set.copyOf(saved)) || here.size() != saved.size()) {
-            List<String> missing = new ArrayList<>(saved);
-            missing.removeAll(here);
-            List<String> extra = new ArrayList<>(here);
-            extra.removeAll(saved);
-            throw new IllegalArgumentException("the state's " + what + " are not this world's:"
-                    + (missing.isEmpty() ? "" : " not in the world: " + missing)
-                    + (extra.isEmpty() ? "" : " not in the state: " + extra));
+    private static void checkLayout(PhysicsState.Body b) {
+        if (b.transform().length != PhysicsState.TRANSFORM_FLOATS
+                || b.velocity().length != PhysicsState.VELOCITY_FLOATS
+                || b.engineFloats().length != BODY_FLOATS || b.engineInts().length != 1) {
+            throw new IllegalArgumentException("body '" + b.name() + "': a JBullet body state has"
+                    + " " + PhysicsState.TRANSFORM_FLOATS + " + " + PhysicsState.VELOCITY_FLOATS
+                    + " floats, " + BODY_FLOATS + " engine floats and 1 engine int");
         }
     }
 
-    private static void restore(PhysicsBody body, PhysicsState.Body s) {
+    private static void restore(JBulletBody body, PhysicsState.Body s) {
         RigidBody rb = body.rigidBody();
         Transform t = transform(s.transform());
         if (!rb.isStaticObject()) { // JBullet asserts a static body is never given one
@@ -117,22 +133,23 @@ final class PhysicsStates {
         }
         rb.setCenterOfMassTransform(t); // sets the transform, the inertia tensor in the world
         rb.setWorldTransform(t);
-        rb.setInterpolationWorldTransform(transform(s.interpolationTransform()));
-        rb.setInterpolationLinearVelocity(vector(s.interpolationVelocity(), 0));
-        rb.setInterpolationAngularVelocity(vector(s.interpolationVelocity(), 3));
+        float[] extra = s.engineFloats();
+        rb.setInterpolationWorldTransform(transform(extra));
+        rb.setInterpolationLinearVelocity(vector(extra, 12));
+        rb.setInterpolationAngularVelocity(vector(extra, 15));
         if (rb.getMotionState() != null) {
             rb.getMotionState().setWorldTransform(t);
         }
         body.restorePendingTorques(s.pendingTorques());
-        rb.forceActivationState(s.activation());
-        rb.setDeactivationTime(s.deactivationTime());
+        rb.forceActivationState(s.engineInts()[0]);
+        rb.setDeactivationTime(extra[18]);
     }
 
     /**
      * One collision pass creates the pairs, algorithms and manifolds; then every manifold's
      * points are replaced by the saved ones (none for manifolds that had none).
      */
-    private static List<String> restoreContacts(PhysicsWorld w,
+    private static List<String> restoreContacts(JBulletWorld w,
             List<PhysicsState.Manifold> saved) {
         CanonicalDynamicsWorld d = w.canonical();
         d.performDiscreteCollisionDetection();
@@ -144,8 +161,8 @@ final class PhysicsStates {
         Map<String, Integer> ordinals = new HashMap<>();
         ManifoldPoint scratch = new ManifoldPoint();
         for (PersistentManifold m : d.manifolds()) {
-            PhysicsBody a = w.ownerOf(m.getBody0());
-            PhysicsBody b = w.ownerOf(m.getBody1());
+            JBulletBody a = w.ownerOf(m.getBody0());
+            JBulletBody b = w.ownerOf(m.getBody1());
             m.clearManifold();
             if (a == null || b == null) {
                 continue;

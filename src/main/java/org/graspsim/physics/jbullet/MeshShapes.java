@@ -1,4 +1,4 @@
-package org.graspsim.physics;
+package org.graspsim.physics.jbullet;
 
 import com.bulletphysics.collision.dispatch.CollisionDispatcher;
 import com.bulletphysics.collision.shapes.BvhTriangleMeshShape;
