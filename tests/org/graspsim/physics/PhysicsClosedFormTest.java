@@ -19,23 +19,26 @@ import org.graspsim.sim.Simulator;
 import org.graspsim.world.AssembledWorld;
 import org.graspsim.world.JointType;
 import org.graspsim.world.Limit;
+import org.graspsim.world.PhysicsEngine;
 import org.graspsim.world.Prototype;
 import org.graspsim.world.TestWorlds;
-import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 
 /** Physics against closed forms (units: cm, g, s). */
 class PhysicsClosedFormTest {
     private static final double G = 981;
     private static final double DT = 0.002;
 
-    private static Simulator simulator(AssembledWorld w) {
-        return new Simulator(w, PhysicsBuilder.build(w));
+    private static Simulator simulator(PhysicsEngine engine, AssembledWorld w) {
+        return new Simulator(w, PhysicsBuilder.build(w, engine));
     }
 
-    @Test
-    void freeFallFollowsTheDiscreteAndTheContinuousLaw() {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void freeFallFollowsTheDiscreteAndTheContinuousLaw(PhysicsEngine engine) {
         Prototype ball = body("ball", List.of(sphere(1, 10, Pose.IDENTITY)), false, List.of(), null);
-        Simulator sim = simulator(TestWorlds.world().timestep(DT).prototype(ball)
+        Simulator sim = simulator(engine, TestWorlds.world().timestep(DT).prototype(ball)
                 .instance(at("ball", "ball", pose(0, 1000, 0))).assemble());
         sim.step(1.0);
         assertEquals(500, sim.steps());
@@ -55,12 +58,13 @@ class PhysicsClosedFormTest {
         return body("table", List.of(box(100, 4, 60, 0, Pose.IDENTITY)), true, List.of(), null);
     }
 
-    @Test
-    void boxDroppedOnATableRestsAtTheRightHeightWithoutCreep() {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void boxDroppedOnATableRestsAtTheRightHeightWithoutCreep(PhysicsEngine engine) {
         Prototype cube = body("cube", List.of(box(4, 4, 4, 20, Pose.IDENTITY)), false, List.of(),
                 null);
         // table top at y = 72
-        Simulator sim = simulator(TestWorlds.world().timestep(DT).prototype(table())
+        Simulator sim = simulator(engine, TestWorlds.world().timestep(DT).prototype(table())
                 .prototype(cube)
                 .instance(at("table", "table", pose(0, 70, 0)))
                 .instance(at("cube", "cube", pose(3, 75, -2))).assemble());
@@ -77,12 +81,13 @@ class PhysicsClosedFormTest {
         assertEquals(-2.0, later.z(), 0.05);
     }
 
-    @Test
-    void fingerScaleBoxRestsWithoutAVisibleGap() {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void fingerScaleBoxRestsWithoutAVisibleGap(PhysicsEngine engine) {
         // a 1 cm, 2 g box, the size of a finger link, on the table
         Prototype small = body("small", List.of(box(1, 1, 1, 2, Pose.IDENTITY)), false, List.of(),
                 null);
-        Simulator sim = simulator(TestWorlds.world().timestep(DT).prototype(table())
+        Simulator sim = simulator(engine, TestWorlds.world().timestep(DT).prototype(table())
                 .prototype(small)
                 .instance(at("table", "table", pose(0, 70, 0)))
                 .instance(at("small", "small", pose(0, 72.6, 0))).assemble());
@@ -105,11 +110,12 @@ class PhysicsClosedFormTest {
                 .instance(on("rod", "rod", "pivot", "axle")).assemble();
     }
 
-    @Test
-    void pendulumHasTheCompoundPendulumPeriod() {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void pendulumHasTheCompoundPendulumPeriod(PhysicsEngine engine) {
         double length = 20;
         AssembledWorld w = pendulum(length, 0, null);
-        Simulator sim = simulator(w);
+        Simulator sim = simulator(engine, w);
         PhysicsJoint axle = sim.physics().joints().values().iterator().next();
         PhysicsBody rod = sim.physics().body("rod").orElseThrow();
         // start at the bottom with the angular velocity of a 5° swing
@@ -143,12 +149,13 @@ class PhysicsClosedFormTest {
                 "compound pendulum 2π√(I/mgd) = " + period + " s");
     }
 
-    @Test
-    void hingeLimitHoldsAgainstGravity() {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void hingeLimitHoldsAgainstGravity(PhysicsEngine engine) {
         // rod starts horizontal (rotated 90° about z: pointing along +x) and swings down;
         // the limit [-60, 120] degrees relative to that start stops it at -60
         AssembledWorld w = pendulum(20, 90, new Limit(-60, 120));
-        Simulator sim = simulator(w);
+        Simulator sim = simulator(engine, w);
         PhysicsJoint axle = sim.physics().joints().values().iterator().next();
         double min = 0;
         while (sim.time() < 3) {
@@ -159,12 +166,13 @@ class PhysicsClosedFormTest {
         assertEquals(-60, Math.toDegrees(axle.angle()), 0.5, "resting on its -60° limit");
     }
 
-    @Test
-    void compoundBodyRotatesAboutItsTrueCentreOfMass() {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void compoundBodyRotatesAboutItsTrueCentreOfMass(PhysicsEngine engine) {
         // dumbbell: 90 g sphere at x = 0, 10 g sphere at x = 10 → centre of mass at x = 1
         Prototype bell = body("bell", List.of(sphere(1, 90, Pose.IDENTITY),
                 sphere(1, 10, pose(10, 0, 0))), false, List.of(), null);
-        Simulator sim = simulator(TestWorlds.world().gravity(Vec3.ZERO).prototype(bell)
+        Simulator sim = simulator(engine, TestWorlds.world().gravity(Vec3.ZERO).prototype(bell)
                 .instance(at("bell", "bell", pose(5, 50, 0))).assemble());
         PhysicsBody b = sim.physics().body("bell").orElseThrow();
         assertEquals(new Vec3(1, 0, 0).distance(b.massProperties().centreOfMass()), 0, 1e-12);

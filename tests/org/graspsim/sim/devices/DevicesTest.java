@@ -11,7 +11,10 @@ import org.graspsim.core.InputFileException;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.physics.PhysicsBody;
 import org.graspsim.physics.PhysicsJoint;
+import org.graspsim.world.PhysicsEngine;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 import org.junit.jupiter.api.io.TempDir;
 
 /** Sensors, controllers, motors and couplings in running worlds (units: cm, g, s, degrees). */
@@ -20,11 +23,13 @@ class DevicesTest {
 
     @TempDir
     Path dir;
+    /** the engine of the parameterised test running (one instance per test) */
+    private PhysicsEngine engine = PhysicsEngine.JBULLET;
 
     private SimulatedWorld load(String xml) throws IOException {
         Path f = dir.resolve("w" + System.nanoTime() + ".xml");
         Files.writeString(f, xml);
-        return SimulatedWorld.load(f);
+        return SimulatedWorld.load(f, engine);
     }
 
     // ---- tactile -------------------------------------------------------------------------------
@@ -46,8 +51,10 @@ class DevicesTest {
                 """.formatted(sensors, blockX));
     }
 
-    @Test
-    void padReadsTheWeightOfA100gBlock() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void padReadsTheWeightOfA100gBlock(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         SimulatedWorld w = pad("""
                 <sensor type="tactile" name="touch"><direction>0 -1 0</direction></sensor>
                 <sensor type="tactile" name="away"><direction>0 1 0</direction></sensor>
@@ -131,8 +138,10 @@ class DevicesTest {
               <kp>20</kp><setpoint>30</setpoint></controller>
             """;
 
-    @Test
-    void hingeDrivenAgainstGravitySettlesOnItsTarget() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void hingeDrivenAgainstGravitySettlesOnItsTarget(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         SimulatedWorld w = arm("0 -981 0", SERVO.formatted("0.5", "360"));
         w.simulator().step(3.0);
         double angle = w.devices().sensor("link/angle").orElseThrow().value();
@@ -142,8 +151,10 @@ class DevicesTest {
         assertEquals(20 * (30 - angle), pid.value(), 1e-9, "a controller reads as a sensor");
     }
 
-    @Test
-    void motorTorqueNeverExceedsItsLimit() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void motorTorqueNeverExceedsItsLimit(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         // no gravity, a large velocity command: the motor saturates; torque = ΔL/Δt about the axle
         double maxTorque = 0.002; // N·m
         SimulatedWorld w = arm("0 0 0", SERVO.formatted(maxTorque, "100000"));
@@ -171,8 +182,10 @@ class DevicesTest {
         return spin + 50 * (r.x() * v.y() - r.y() * v.x());
     }
 
-    @Test
-    void angleIsSignedAndContinuousBeyond180Degrees() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void angleIsSignedAndContinuousBeyond180Degrees(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         SimulatedWorld w = arm("0 0 0", """
                 <sensor type="jointangle" name="angle" connector="base"/>
                 <sensor type="jointvelocity" name="speed" connector="base"/>
@@ -187,8 +200,10 @@ class DevicesTest {
         assertEquals(-90, w.devices().sensor("link/speed").orElseThrow().value(), 0.5);
     }
 
-    @Test
-    void kinematicMotorFollowsItsProfileAndPushesWithoutBeingPushed() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void kinematicMotorFollowsItsProfileAndPushesWithoutBeingPushed(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         SimulatedWorld w = load("""
                 <world>
                   <prototype name="base" static="true">
@@ -238,8 +253,10 @@ class DevicesTest {
         assertTrue(j.isKinematic() && j.child().isKinematic());
     }
 
-    @Test
-    void sliderFollowsItsKinematicMotorAndItsSensorReadsCentimetres() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void sliderFollowsItsKinematicMotorAndItsSensorReadsCentimetres(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         SimulatedWorld w = load("""
                 <world>
                   <config><gravity>0 0 0</gravity></config>
@@ -432,8 +449,10 @@ class DevicesTest {
                 """.formatted(servo.formatted("J2"), servo.formatted("J1"), couplings, obstacle));
     }
 
-    @Test
-    void sumCouplingSplitsTheTargetAndKeepsJ1BelowJ2UnderLoad() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void sumCouplingSplitsTheTargetAndKeepsJ1BelowJ2UnderLoad(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         // an obstacle above the first link stops J2 at about 28°
         SimulatedWorld w = finger("<coupling type=\"sum\" name=\"J0\" first=\"J1\" second=\"J2\"/>",
                 """
@@ -486,8 +505,10 @@ class DevicesTest {
         assertEquals(60, ((SumCoupling) one.devices().couplings().get("f/J0")).target(), 1e-4);
     }
 
-    @Test
-    void ratioCouplingHoldsWhenTheMasterIsBlockedAndTheSlavePushes() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void ratioCouplingHoldsWhenTheMasterIsBlockedAndTheSlavePushes(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         // J1 = 0.5 · J2; an obstacle stops J2 near 28°, J1's own motor pushes on with full torque
         SimulatedWorld w = finger("""
                 <coupling type="ratio" name="gear" master="J2" slave="J1"><ratio>0.5</ratio></coupling>

@@ -5,6 +5,7 @@ import org.graspsim.physics.PhysicsBuilder;
 import org.graspsim.physics.PhysicsWorld;
 import org.graspsim.sim.Simulator;
 import org.graspsim.world.AssembledWorld;
+import org.graspsim.world.PhysicsEngine;
 import org.graspsim.world.WorldLoader;
 
 /**
@@ -12,7 +13,7 @@ import org.graspsim.world.WorldLoader;
  * that a world with any error builds nothing.
  *
  * @param world the assembled description
- * @param physics the JBullet world
+ * @param physics the physics world (on the world's engine)
  * @param simulator the fixed-step simulator
  * @param devices the sensors, controllers, actuators and couplings, installed in the simulator
  */
@@ -41,5 +42,19 @@ public record SimulatedWorld(
      */
     public static SimulatedWorld load(Path file) {
         return of(WorldLoader.load(file));
+    }
+
+    /**
+     * Loads a world file and builds everything on a given engine (the command line's {@code
+     * --engine}); null keeps the world's own.
+     *
+     * @param file the world file
+     * @param engine the engine, or null for the one the world names
+     * @return the running set-up at time 0
+     * @throws org.graspsim.core.InputFileException with every problem found
+     */
+    public static SimulatedWorld load(Path file, PhysicsEngine engine) {
+        AssembledWorld w = WorldLoader.load(file);
+        return of(engine == null ? w : w.withEngine(engine));
     }
 }

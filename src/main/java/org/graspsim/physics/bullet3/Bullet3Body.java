@@ -1,0 +1,153 @@
+package org.graspsim.physics.bullet3;
+
+import com.jme3.bullet.objects.PhysicsRigidBody;
+import com.jme3.math.Matrix3f;
+import com.jme3.math.Vector3f;
+import java.util.ArrayList;
+import java.util.List;
+import org.graspsim.core.math.Pose;
+import org.graspsim.core.math.Quat;
+import org.graspsim.core.math.Vec3;
+import org.graspsim.physics.BodyLayout;
+import org.graspsim.physics.PhysicsBody;
+
+/**
+ * A body on Bullet 3: one {@link PhysicsRigidBody}, its location at the centre of mass and its
+ * rotation along the body frame's axes.
+ */
+final class Bullet3Body extends PhysicsBody {
+    private final PhysicsRigidBody rigidBody;
+    private final Vector3f scratchVector = new Vector3f();
+    private final Matrix3f scratchMatrix = new Matrix3f();
+    /** torques applied since the last step, as given to Bullet (for state snapshots) */
+    private final List<float[]> pendingTorques = new ArrayList<>();
+    /** a kinematic body's last move: from, to (Libbulletjme does not give its velocity) */
+    private Pose movedFrom;
+    private Pose movedTo;
+    /** a kinematic body's velocity over its last move: cm/s, rad/s, world frame */
+    private Vec3 kinematicLinear = Vec3.ZERO;
+    private Vec3 kinematicAngular = Vec3.ZERO;
+
+    Bullet3Body(BodyLayout layout, PhysicsRigidBody rigidBody) {
+        super(layout);
+        this.rigidBody = rigidBody;
+    }
+
+    @Override
+    protected void moveKinematic(Pose pose) {
+        movedFrom = pose();
+        movedTo = pose;
+        rigidBody.setPhysicsLocation(Jme.vector(pose.position()));
+        rigidBody.setPhysicsRotation(Jme.matrix(pose.rotation()));
+    }
+
+    @Override
+    public Pose pose() {
+        return Jme.pose(rigidBody.getPhysicsLocation(scratchVector),
+                rigidBody.getPhysicsRotationMatrix(scratchMatrix));
+    }
+
+    /** Kinematic bodies: the velocity of their last move; static bodies: zero. */
+    @Override
+    public Vec3 linearVelocity() {
+        if (!rigidBody.isDynamic()) {
+            return isKinematic() ? kinematicLinear : Vec3.ZERO;
+        }
+        return Jme.vec3(rigidBody.getLinearVelocity(scratchVector));
+    }
+
+    /** Kinematic bodies: the velocity of their last move; static bodies: zero. */
+    @Override
+    public Vec3 angularVelocity() {
+        if (!rigidBody.isDynamic()) {
+            return isKinematic() ? kinematicAngular : Vec3.ZERO;
+        }
+        return Jme.vec3(rigidBody.getAngularVelocity(scratchVector));
+    }
+
+    /**
+     * Derives a kinematic body's velocity from its last move (after the step).
+     *
+     * @param dt the step, s
+     */
+    void kinematicStepDone(double dt) {
+        if (movedFrom == null) {
+            kinematicLinear = Vec3.ZERO;
+            kinematicAngular = Vec3.ZERO;
+            return;
+        }
+        kinematicLinear = movedTo.position().minus(movedFrom.position()).times(1 / dt);
+        Quat turn = movedTo.rotation().times(movedFrom.rotation().inverse()).canonical();
+        double angle = turn.angle();
+        Vec3 axis = new Vec3(turn.x(), turn.y(), turn.z());
+        kinematicAngular = axis.length() > 1e-12
+                ? axis.normalized().times(angle / dt) : Vec3.ZERO;
+        movedFrom = null;
+    }
+
+    /** Sets a kinematic body's velocity of its last move (state restore). */
+    void restoreKinematicVelocity(Vec3 linear, Vec3 angular) {
+        kinematicLinear = linear;
+        kinematicAngular = angular;
+        movedFrom = null;
+    }
+
+    @Override
+    public void setVelocities(Vec3 linear, Vec3 angular) {
+        if (!rigidBody.isDynamic()) {
+            return;
+        }
+        rigidBody.setLinearVelocity(Jme.vector(linear));
+        rigidBody.setAngularVelocity(Jme.vector(angular));
+        rigidBody.activate();
+    }
+
+    @Override
+    protected void applyTorque(Vec3 torque) {
+        if (isDynamic()) {
+            Vector3f t = Jme.vector(torque);
+            rigidBody.applyTorque(t);
+            pendingTorques.add(new float[] {t.x, t.y, t.z});
+        }
+    }
+
+    @Override
+    protected boolean divergedBeyond(double bound) {
+        Vector3f v = rigidBody.getPhysicsLocation(scratchVector);
+        boolean bad = !(Math.abs(v.x) < bound && Math.abs(v.y) < bound && Math.abs(v.z) < bound);
+        if (rigidBody.isDynamic()) {
+            rigidBody.getLinearVelocity(v);
+            bad |= !Float.isFinite(v.x) || !Float.isFinite(v.y) || !Float.isFinite(v.z);
+            rigidBody.getAngularVelocity(v);
+            bad |= !Float.isFinite(v.x) || !Float.isFinite(v.y) || !Float.isFinite(v.z);
+        }
+        return bad;
+    }
+
+    /** Bullet cleared its forces at the end of the step. */
+    void forcesCleared() {
+        pendingTorques.clear();
+    }
+
+    /** The torques applied for the next step, in order (copies). */
+    List<float[]> pendingTorques() {
+        return pendingTorques.stream().map(float[]::clone).toList();
+    }
+
+    /** Replaces the torques for the next step (state restore). */
+    void restorePendingTorques(List<float[]> torques) {
+        if (!rigidBody.isDynamic()) {
+            return;
+        }
+        rigidBody.clearForces();
+        pendingTorques.clear();
+        for (float[] t : torques) {
+            rigidBody.applyTorque(new Vector3f(t[0], t[1], t[2]));
+            pendingTorques.add(t.clone());
+        }
+    }
+
+    PhysicsRigidBody rigidBody() {
+        return rigidBody;
+    }
+}

@@ -1,0 +1,276 @@
+package org.graspsim.physics.bullet3;
+
+import com.jme3.bullet.PhysicsSpace;
+import com.jme3.bullet.collision.ManifoldPoints;
+import com.jme3.bullet.collision.PersistentManifolds;
+import com.jme3.bullet.collision.PhysicsCollisionObject;
+import com.jme3.bullet.collision.PhysicsRayTestResult;
+import com.jme3.bullet.joints.Point2PointJoint;
+import com.jme3.bullet.objects.PhysicsRigidBody;
+import com.jme3.math.Matrix3f;
+import com.jme3.math.Vector3f;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import org.graspsim.core.math.Vec3;
+import org.graspsim.physics.Contact;
+import org.graspsim.physics.PhysicsBody;
+import org.graspsim.physics.PhysicsState;
+import org.graspsim.physics.PhysicsWorld;
+import org.graspsim.physics.RayHit;
+import org.graspsim.world.PhysicsEngine;
+
+/**
+ * The physics world on native Bullet 3. Each step is exactly one Bullet step of the given length
+ * ({@code update(dt, 0)}). The single-precision single-threaded build repeats its numbers bit for
+ * bit (reference/libbulletjme.md, section 2); bodies are added in creation order and every list
+ * here is ours, never Libbulletjme's (whose order follows native addresses).
+ *
+ * <p>State snapshots hold the bodies' transforms, velocities, pending torques, activation and
+ * the joints; Bullet's persistent contact cache cannot be written back through Libbulletjme, so
+ * a snapshot taken with bodies in contact continues from contacts found afresh (reported by
+ * {@link #restoreState}).
+ */
+final class Bullet3World extends PhysicsWorld {
+    /** The drag constraint's error reduction per step (as on JBullet). */
+    private static final float DRAG_TAU = 0.3f;
+    /** Floats of an informational contact point: positions on A and B, normal, distance,
+     *  impulse. */
+    private static final int POINT_FLOATS = 11;
+
+    private final PhysicsSpace space;
+    private final List<Bullet3Body> bbodies;
+    private final List<Bullet3Body> kinematic;
+    private final Vector3f scratch = new Vector3f();
+    /** the last step's length, s */
+    private double lastStep = 1;
+
+    Bullet3World(PhysicsSpace space, Map<String, Bullet3Body> bodies,
+            Map<String, Bullet3Joint> joints) {
+        super(PhysicsEngine.BULLET3, bodies, joints);
+        this.space = space;
+        this.bbodies = List.copyOf(bodies.values());
+        this.kinematic = bbodies.stream().filter(Bullet3Body::isKinematic).toList();
+    }
+
+    @Override
+    protected void stepEngine(double dt) {
+        space.update((float) dt, 0);
+        lastStep = dt;
+    }
+
+    @Override
+    protected void afterStep() {
+        for (Bullet3Body b : bbodies) {
+            b.forcesCleared();
+        }
+        for (Bullet3Body b : kinematic) {
+            b.kinematicStepDone(lastStep);
+        }
+    }
+
+    @Override
+    protected void applyIterations(int n) {
+        space.getSolverInfo().setNumIterations(n);
+    }
+
+    // ---- contacts ----------------------------------------------------------------------------
+
+    @Override
+    public List<Contact> contacts() {
+        List<Contact> out = new ArrayList<>();
+        Vector3f a = new Vector3f();
+        Vector3f b = new Vector3f();
+        Vector3f n = new Vector3f();
+        for (long m : space.listManifoldIds()) {
+            int count = PersistentManifolds.countPoints(m);
+            if (count == 0) {
+                continue;
+            }
+            Bullet3Body ba = owner(PersistentManifolds.getBodyAId(m));
+            Bullet3Body bb = owner(PersistentManifolds.getBodyBId(m));
+            if (ba == null || bb == null) {
+                continue;
+            }
+            for (int k = 0; k < count; k++) {
+                long p = PersistentManifolds.getPointId(m, k);
+                ManifoldPoints.getPositionWorldOnA(p, a);
+                ManifoldPoints.getPositionWorldOnB(p, b);
+                ManifoldPoints.getNormalWorldOnB(p, n);
+                out.add(new Contact(ba.name(), bb.name(), Jme.vec3(a), Jme.vec3(b), Jme.vec3(n),
+                        ManifoldPoints.getDistance1(p), ManifoldPoints.getAppliedImpulse(p)));
+            }
+        }
+        return out;
+    }
+
+    @Override
+    public int contactCount() {
+        int total = 0;
+        for (long m : space.listManifoldIds()) {
+            total += PersistentManifolds.countPoints(m);
+        }
+        return total;
+    }
+
+    private static Bullet3Body owner(long collisionObjectId) {
+        PhysicsCollisionObject o = PhysicsCollisionObject.findInstance(collisionObjectId);
+        return o != null && o.getUserObject() instanceof Bullet3Body b ? b : null;
+    }
+
+    // ---- picking -----------------------------------------------------------------------------
+
+    @Override
+    protected Optional<RayHit> castRay(Vec3 from, Vec3 to) {
+        List<PhysicsRayTestResult> hits = space.rayTest(Jme.vector(from), Jme.vector(to));
+        PhysicsRayTestResult best = null;
+        for (PhysicsRayTestResult r : hits) {
+            if (r.getCollisionObject().getUserObject() instanceof Bullet3Body
+                    && (best == null || r.getHitFraction() < best.getHitFraction())) {
+                best = r;
+            }
+        }
+        if (best == null) {
+            return Optional.empty();
+        }
+        Bullet3Body body = (Bullet3Body) best.getCollisionObject().getUserObject();
+        double f = best.getHitFraction();
+        Vec3 point = from.plus(to.minus(from).times(f));
+        Vec3 n = Jme.vec3(best.getHitNormalLocal(new Vector3f()));
+        return Optional.of(new RayHit(body.name(), point, n.length() > 0 ? n.normalized() : n,
+                f, body.isDynamic()));
+    }
+
+    @Override
+    protected DragConstraint addDrag(PhysicsBody body, Vec3 pivotInBody, Vec3 target) {
+        PhysicsRigidBody rb = ((Bullet3Body) body).rigidBody();
+        Point2PointJoint c = new Point2PointJoint(rb, Jme.vector(pivotInBody));
+        c.setPivotInB(Jme.vector(target));
+        c.setTau(DRAG_TAU);
+        rb.setEnableSleep(false);
+        rb.activate();
+        space.addJoint(c);
+        return new DragConstraint() {
+            @Override
+            public void moveTo(Vec3 point) {
+                c.setPivotInB(Jme.vector(point));
+                rb.activate();
+            }
+
+            @Override
+            public void release() {
+                space.removeJoint(c);
+                c.destroy();
+                rb.activate();
+            }
+        };
+    }
+
+    // ---- state -------------------------------------------------------------------------------
+
+    @Override
+    protected PhysicsState capture() {
+        List<PhysicsState.Body> bodies = new ArrayList<>();
+        Matrix3f m = new Matrix3f();
+        for (Bullet3Body b : bbodies) {
+            PhysicsRigidBody rb = b.rigidBody();
+            float[] t = new float[PhysicsState.TRANSFORM_FLOATS];
+            rb.getPhysicsRotationMatrix(m);
+            for (int r = 0; r < 3; r++) {
+                for (int c = 0; c < 3; c++) {
+                    t[r * 3 + c] = m.get(r, c);
+                }
+            }
+            put(t, 9, rb.getPhysicsLocation(scratch));
+            float[] v = new float[PhysicsState.VELOCITY_FLOATS];
+            if (rb.isDynamic()) {
+                put(v, 0, rb.getLinearVelocity(scratch));
+                put(v, 3, rb.getAngularVelocity(scratch));
+            } else if (b.isKinematic()) {
+                put(v, 0, b.linearVelocity());
+                put(v, 3, b.angularVelocity());
+            }
+            bodies.add(new PhysicsState.Body(b.name(), t, v, b.pendingTorques(),
+                    new float[] {rb.getDeactivationTime()},
+                    new int[] {rb.getActivationState()}));
+        }
+        return new PhysicsState(PhysicsEngine.BULLET3, bodies, jointStatesForCapture(),
+                contactCache());
+    }
+
+    /**
+     * The contact points as information only: positions on A and B, normal, distance, impulse
+     * (they cannot be written back, see the class comment).
+     */
+    private List<PhysicsState.Manifold> contactCache() {
+        List<PhysicsState.Manifold> out = new ArrayList<>();
+        Map<String, Integer> ordinals = new HashMap<>();
+        for (Contact c : contacts()) {
+            String key = c.bodyA() + "\u0000" + c.bodyB();
+            int ordinal = ordinals.merge(key, 1, Integer::sum) - 1;
+            float[] f = new float[POINT_FLOATS];
+            put(f, 0, c.positionOnA());
+            put(f, 3, c.positionOnB());
+            put(f, 6, c.normalOnB());
+            f[9] = (float) c.distance();
+            f[10] = (float) c.impulse();
+            out.add(new PhysicsState.Manifold(c.bodyA(), c.bodyB(), ordinal,
+                    List.of(new PhysicsState.Point(f, new int[0]))));
+        }
+        return out;
+    }
+
+    @Override
+    protected List<String> restore(PhysicsState state) {
+        for (PhysicsState.Body s : state.bodies()) {
+            if (s.transform().length != PhysicsState.TRANSFORM_FLOATS
+                    || s.velocity().length != PhysicsState.VELOCITY_FLOATS
+                    || s.engineFloats().length != 1 || s.engineInts().length != 1) {
+                throw new IllegalArgumentException("body '" + s.name() + "': a Bullet 3 body"
+                        + " state has 12 + 6 floats, 1 engine float and 1 engine int");
+            }
+        }
+        for (PhysicsState.Body s : state.bodies()) {
+            Bullet3Body b = (Bullet3Body) bodies().get(s.name());
+            PhysicsRigidBody rb = b.rigidBody();
+            if (rb.isStatic()) {
+                continue;
+            }
+            float[] t = s.transform();
+            rb.setPhysicsLocation(new Vector3f(t[9], t[10], t[11]));
+            rb.setPhysicsRotation(new Matrix3f(t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7],
+                    t[8]));
+            float[] v = s.velocity();
+            if (!rb.isDynamic()) {
+                b.restoreKinematicVelocity(new Vec3(v[0], v[1], v[2]), new Vec3(v[3], v[4], v[5]));
+                continue;
+            }
+            rb.setLinearVelocity(new Vector3f(v[0], v[1], v[2]));
+            rb.setAngularVelocity(new Vector3f(v[3], v[4], v[5]));
+            b.restorePendingTorques(s.pendingTorques());
+            rb.setDeactivationTime(s.engineFloats()[0]);
+        }
+        List<String> lost = new ArrayList<>();
+        if (!state.manifolds().isEmpty()) {
+            lost.add(state.manifolds().size() + " contact points: Bullet 3's contact cache"
+                    + " cannot be restored, so the next step finds the contacts afresh (without"
+                    + " the solver's warm start); the run continues close to, not exactly as,"
+                    + " the original");
+        }
+        return lost;
+    }
+
+    private static void put(float[] f, int at, Vector3f v) {
+        f[at] = v.x;
+        f[at + 1] = v.y;
+        f[at + 2] = v.z;
+    }
+
+    private static void put(float[] f, int at, Vec3 v) {
+        f[at] = (float) v.x();
+        f[at + 1] = (float) v.y();
+        f[at + 2] = (float) v.z();
+    }
+}
