@@ -16,7 +16,10 @@ import org.graspsim.core.math.Vec3;
 import org.graspsim.physics.PhysicsBody;
 import org.graspsim.physics.PhysicsState;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 import org.junit.jupiter.api.io.TempDir;
 
 class StateSnapshotTest {
@@ -106,25 +109,30 @@ class StateSnapshotTest {
 
     /** Runs 2 s straight, and 1 s, save, load into a new world, 1 s; returns both worlds. */
     private SimulatedWorld[] straightAndResumed(Path world) {
-        SimulatedWorld straight = SimulatedWorld.load(world);
+        return straightAndResumed(world, PhysicsEngine.JBULLET);
+    }
+
+    private SimulatedWorld[] straightAndResumed(Path world, PhysicsEngine engine) {
+        SimulatedWorld straight = SimulatedWorld.load(world, engine);
         straight.simulator().step(1.0);
         straight.simulator().step(1.0);
 
-        SimulatedWorld first = SimulatedWorld.load(world);
+        SimulatedWorld first = SimulatedWorld.load(world, engine);
         first.simulator().step(1.0);
         Path state = dir.resolve("state.xml");
         StateFile.write(StateSnapshot.capture(first, "w.xml"), state);
 
-        SimulatedWorld resumed = SimulatedWorld.load(world);
+        SimulatedWorld resumed = SimulatedWorld.load(world, engine);
         List<String> inexact = StateFile.read(state).restore(resumed, state);
         assertEquals(List.of(), inexact, "everything restored");
         resumed.simulator().step(1.0);
         return new SimulatedWorld[] {straight, resumed};
     }
 
-    @Test
-    void aRunContinuedFromASnapshotIsBitIdenticalWithoutContacts() throws IOException {
-        SimulatedWorld[] w = straightAndResumed(world("arm.xml", ARM));
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void aRunContinuedFromASnapshotIsBitIdenticalWithoutContacts(PhysicsEngine engine) throws IOException {
+        SimulatedWorld[] w = straightAndResumed(world("arm.xml", ARM), engine);
         assertEquals(0, w[0].physics().contactCount(), "a contact-free world");
         assertEquals(1000, w[1].simulator().steps());
         assertEquals(report(w[0]), report(w[1]));
@@ -184,9 +192,10 @@ class StateSnapshotTest {
         }
     }
 
-    @Test
-    void theFileGivesBackEveryValueExactly() throws IOException {
-        SimulatedWorld w = SimulatedWorld.load(world("resting.xml", RESTING));
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void theFileGivesBackEveryValueExactly(PhysicsEngine engine) throws IOException {
+        SimulatedWorld w = SimulatedWorld.load(world("resting.xml", RESTING), engine);
         w.simulator().step(0.5);
         StateSnapshot s = StateSnapshot.capture(w, "w.xml");
         Path f = dir.resolve("s.xml");
@@ -214,6 +223,41 @@ class StateSnapshotTest {
         assertTrue(e.getMessage().contains("arm-state.xml"), e.getMessage());
         assertEquals(before, other.physics().body("box").orElseThrow().pose().position().y(),
                 "nothing changed");
+    }
+
+    @Test
+    void aSnapshotOfTheOtherEngineIsRefusedWithItsFile() throws IOException {
+        Path world = world("arm.xml", ARM);
+        SimulatedWorld jbullet = SimulatedWorld.load(world, PhysicsEngine.JBULLET);
+        jbullet.simulator().step(0.1);
+        Path f = dir.resolve("jbullet-state.xml");
+        StateFile.write(StateSnapshot.capture(jbullet, "arm.xml"), f);
+        assertTrue(Files.readString(f).contains("engine=\"jbullet\""));
+        SimulatedWorld bullet3 = SimulatedWorld.load(world, PhysicsEngine.BULLET3);
+        InputFileException e = assertThrows(InputFileException.class,
+                () -> StateFile.read(f).restore(bullet3, f));
+        assertTrue(e.getMessage().contains("jbullet-state.xml"), e.getMessage());
+        assertTrue(e.getMessage().contains("written by the jbullet engine but this world runs"
+                + " on bullet3"), e.getMessage());
+        assertEquals(0, bullet3.simulator().steps(), "nothing changed");
+    }
+
+    @Test
+    void onBullet3ASnapshotWithContactsSaysItsContactCacheIsNotRestored() throws IOException {
+        Path world = world("resting.xml", RESTING);
+        SimulatedWorld first = SimulatedWorld.load(world, PhysicsEngine.BULLET3);
+        first.simulator().step(1.0);
+        Path state = dir.resolve("state.xml");
+        StateFile.write(StateSnapshot.capture(first, "w.xml"), state);
+        SimulatedWorld resumed = SimulatedWorld.load(world, PhysicsEngine.BULLET3);
+        List<String> inexact = StateFile.read(state).restore(resumed, state);
+        assertEquals(1, inexact.size(), inexact.toString());
+        assertTrue(inexact.get(0).contains("contact cache cannot be restored"), inexact.get(0));
+        // poses and velocities are exact: the bodies start where they were
+        for (PhysicsBody b : first.physics().bodies().values()) {
+            assertEquals(0, b.pose().position().distance(
+                    resumed.physics().body(b.name()).orElseThrow().pose().position()), 1e-6);
+        }
     }
 
     @Test

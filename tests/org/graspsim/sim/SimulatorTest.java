@@ -16,9 +16,12 @@ import org.graspsim.core.math.Vec3;
 import org.graspsim.physics.PhysicsBody;
 import org.graspsim.physics.PhysicsBuilder;
 import org.graspsim.world.AssembledWorld;
+import org.graspsim.world.PhysicsEngine;
 import org.graspsim.world.Prototype;
 import org.graspsim.world.TestWorlds;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 
 class SimulatorTest {
     private static AssembledWorld pile() {
@@ -38,7 +41,11 @@ class SimulatorTest {
     }
 
     private static Simulator simulator(AssembledWorld w) {
-        return new Simulator(w, PhysicsBuilder.build(w));
+        return simulator(PhysicsEngine.JBULLET, w);
+    }
+
+    private static Simulator simulator(PhysicsEngine engine, AssembledWorld w) {
+        return new Simulator(w, PhysicsBuilder.build(w, engine));
     }
 
     private static List<Double> state(Simulator sim) {
@@ -58,10 +65,11 @@ class SimulatorTest {
         return s;
     }
 
-    @Test
-    void sameWorldAndInputsGiveBitIdenticalStates() {
-        Simulator a = simulator(pile());
-        Simulator b = simulator(pile());
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void sameWorldAndInputsGiveBitIdenticalStates(PhysicsEngine engine) {
+        Simulator a = simulator(engine, pile());
+        Simulator b = simulator(engine, pile());
         a.step(1.5);
         b.step(1.5);
         assertEquals(state(a), state(b));
@@ -92,17 +100,19 @@ class SimulatorTest {
                 "control 2"), log);
     }
 
-    @Test
-    void divergenceStopsTheRunNamingBodyAndTime() {
-        Simulator sim = simulator(pile());
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void divergenceStopsTheRunNamingBodyAndTime(PhysicsEngine engine) {
+        Simulator sim = simulator(engine, pile());
         sim.step(0.1);
-        sim.physics().body("ball3").orElseThrow()
+        // the topmost ball: nothing above it to hit on the way out
+        sim.physics().body("ball4").orElseThrow()
                 .setVelocities(new Vec3(0, 5e8, 0), Vec3.ZERO);
         SimulationDivergedException e = assertThrows(SimulationDivergedException.class,
                 () -> sim.step(1.0));
-        assertEquals("ball3", e.body());
+        assertEquals("ball4", e.body());
         assertEquals(0.102, e.time(), 1e-9);
-        assertTrue(e.getMessage().contains("body 'ball3'") && e.getMessage().contains("t = 0.1020 s"),
+        assertTrue(e.getMessage().contains("body 'ball4'") && e.getMessage().contains("t = 0.1020 s"),
                 e.getMessage());
     }
 

@@ -9,17 +9,20 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.graspsim.core.InputException;
 import org.graspsim.experiment.Benchmark;
+import org.graspsim.world.PhysicsEngine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code graspsim bench}: speed and memory figures. */
 @Command(name = "bench", mixinStandardHelpOptions = true,
-        description = {"Measures steps per second at the thesis's settings (1/500 s, 80"
-                + " iterations) with free fingers and with five-finger contact, the share of time"
-                + " outside JBullet's stepping, the time to read and prepare a 100,000-triangle"
-                + " mesh, and the memory a 10-minute recording at 500 Hz holds.",
-            "Each figure is the median of several runs after a warm-up."})
+        description = {"Measures, per physics engine, the free world's real-time factor at its"
+                + " own settings, steps per second at the thesis's settings (1/500 s, 80"
+                + " iterations) with free fingers and with five-finger contact, and the share of"
+                + " time outside the engine's own stepping; and the time to read and prepare a"
+                + " 100,000-triangle mesh, and the memory a 10-minute recording at 500 Hz holds.",
+            "Each figure is the median of several runs after a warm-up; with --engine all the"
+                + " engines run back to back and the ratio column is bullet3 over jbullet."})
 final class BenchCommand implements Callable<Integer> {
     @Option(names = "--free-world", paramLabel = "WORLD.xml", defaultValue = "worlds/default.xml",
             description = "world with the fingers free (default: ${DEFAULT-VALUE})")
@@ -47,6 +50,10 @@ final class BenchCommand implements Callable<Integer> {
     @Option(names = "--out", paramLabel = "DIR", description = "also write DIR/bench.csv")
     private Path out;
 
+    @Option(names = "--engine", paramLabel = "ENGINE", defaultValue = "jbullet",
+            description = "jbullet, bullet3 or all (default: ${DEFAULT-VALUE})")
+    private String engine;
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
@@ -62,23 +69,37 @@ final class BenchCommand implements Callable<Integer> {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(),
                     "--runs must be >= 1 and --seconds > 0");
         }
+        List<PhysicsEngine> engines = engine.strip().equalsIgnoreCase("all")
+                ? List.of(PhysicsEngine.values())
+                : List.of(PhysicsEngine.byName(engine).orElseThrow(() -> new InputException(
+                        "--engine '" + engine + "': valid are " + PhysicsEngine.names()
+                                + ", all")));
         Path scratch = Files.createTempDirectory("graspsim-bench");
         PrintWriter o = spec.commandLine().getOut();
         Benchmark.Settings s = new Benchmark.Settings(freeWorld, contactWorld,
                 quick ? 3 : runs, quick ? 1 : seconds,
-                recordingSeconds != null ? recordingSeconds : quick ? 60 : 600, scratch);
+                recordingSeconds != null ? recordingSeconds : quick ? 60 : 600, scratch,
+                engines);
         List<Benchmark.Metric> metrics = new Benchmark(s, o).run();
-        o.printf(Locale.ROOT, "%-32s %14s  %-4s %s%n", "metric", "value", "unit", "what");
+        o.printf(Locale.ROOT, "%-30s %-8s %14s  %-4s %8s  %s%n", "metric", "engine", "value",
+                "unit", "ratio", "what");
         for (Benchmark.Metric m : metrics) {
-            o.printf(Locale.ROOT, "%-32s %14.4f  %-4s %s%n", m.name(), m.value(), m.unit(),
-                    m.note());
+            o.printf(Locale.ROOT, "%-30s %-8s %14.4f  %-4s %8s  %s%n", m.name(),
+                    m.engine() == null ? "-" : m.engine(), m.value(), m.unit(),
+                    ratio(metrics, m), m.note());
+        }
+        String[] load = loadAverage();
+        if (load != null) {
+            o.printf(Locale.ROOT, "load average during the run: %s (1, 5, 15 min)%n",
+                    String.join(" ", load));
         }
         if (out != null) {
             Files.createDirectories(out);
-            StringBuilder csv = new StringBuilder("metric,value,unit\n");
+            StringBuilder csv = new StringBuilder("metric,engine,value,unit\n");
             for (Benchmark.Metric m : metrics) {
-                csv.append(m.name()).append(',').append(m.value()).append(',').append(m.unit())
-                        .append('\n');
+                csv.append(m.name()).append(',')
+                        .append(m.engine() == null ? "" : m.engine().xmlName()).append(',')
+                        .append(m.value()).append(',').append(m.unit()).append('\n');
             }
             Files.writeString(out.resolve("bench.csv"), csv.toString());
             o.println("written " + out.resolve("bench.csv"));
@@ -90,5 +111,29 @@ final class BenchCommand implements Callable<Integer> {
         }
         Files.deleteIfExists(scratch);
         return Main.OK;
+    }
+
+    /** bullet3's figure over jbullet's, on bullet3's rows when both were measured. */
+    private static String ratio(List<Benchmark.Metric> metrics, Benchmark.Metric m) {
+        if (m.engine() != PhysicsEngine.BULLET3) {
+            return "";
+        }
+        for (Benchmark.Metric j : metrics) {
+            if (j.engine() == PhysicsEngine.JBULLET && j.name().equals(m.name())
+                    && j.value() != 0) {
+                return String.format(Locale.ROOT, "%.2fx", m.value() / j.value());
+            }
+        }
+        return "";
+    }
+
+    /** The 1, 5 and 15 minute load averages, or null where /proc/loadavg is missing. */
+    private static String[] loadAverage() {
+        try {
+            String[] f = Files.readString(Path.of("/proc/loadavg")).trim().split("\\s+");
+            return new String[] {f[0], f[1], f[2]};
+        } catch (IOException | RuntimeException e) {
+            return null;
+        }
     }
 }

@@ -24,6 +24,9 @@ import picocli.CommandLine.Spec;
                 + " what was built: bodies (mass, centre of mass), joints, connectors.",
             "Exit code 0 when the world is valid, 2 with every error as file:line:column."})
 final class CheckCommand implements Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Parameters(index = "0", paramLabel = "WORLD.xml", description = "the world file")
     private Path world;
 
@@ -38,14 +41,15 @@ final class CheckCommand implements Callable<Integer> {
     public Integer call() {
         long start = System.nanoTime();
         AssembledWorld w = WorldArgument.load(world);
-        SimulatedWorld sw = SimulatedWorld.of(w);
+        SimulatedWorld sw = SimulatedWorld.of(engine.apply(w));
         PhysicsWorld physics = sw.physics();
         double seconds = (System.nanoTime() - start) / 1e9;
         PrintWriter out = spec.commandLine().getOut();
         print(out, w, physics);
         out.printf(Locale.ROOT, "world %s is valid: %d bodies, %d joints, %d devices"
-                + " (loaded and built in %.3f s)%n", world, physics.bodies().size(),
-                physics.joints().size(), w.devices().size(), seconds);
+                + " (loaded and built in %.3f s on the %s engine)%n", world,
+                physics.bodies().size(), physics.joints().size(), w.devices().size(), seconds,
+                physics.engine());
         if (report != null) {
             StateReport.write(sw, world.toString(), report);
             out.println("report written to " + report);

@@ -33,6 +33,9 @@ import picocli.CommandLine.Spec;
                 + " (use 'graspsim run WORLD.xml --duration S' instead), or when the"
                 + " simulation diverged."})
 final class GuiCommand implements Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Parameters(index = "0", paramLabel = "WORLD.xml", description = "the world file")
     private Path world;
 
@@ -69,7 +72,7 @@ final class GuiCommand implements Callable<Integer> {
         int[] wh = WindowSize.parse(size, spec.commandLine(), "--size");
         List<GuiCompanion> companions = companions();
         AssembledWorld w = WorldArgument.load(world);
-        SimulatedWorld sw = SimulatedWorld.of(w);
+        SimulatedWorld sw = SimulatedWorld.of(engine.apply(w));
         RunnerSettings settings = RunnerSettings.realTimeRunning();
         String name = world.getFileName() == null ? world.toString()
                 : world.getFileName().toString();

@@ -33,6 +33,9 @@ import picocli.CommandLine.Spec;
             "Exit code 0 when the window is closed (or on Ctrl-C), 2 for bad input, a robot"
                 + " that cannot be reached, or no display."})
 final class PanelCommand implements java.util.concurrent.Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Option(names = "--robot", required = true, paramLabel = "SPEC",
             description = "mock, can:TRANSPORT (e.g. can:socketcand:127.0.0.1:29536) or sim"
                     + " (with --world)")
@@ -85,7 +88,7 @@ final class PanelCommand implements java.util.concurrent.Callable<Integer> {
     }
 
     private int simulated() throws InterruptedException {
-        SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
+        SimulatedWorld sw = SimulatedWorld.of(engine.apply(WorldArgument.load(world)));
         String name = world.getFileName() == null ? world.toString()
                 : world.getFileName().toString();
         SimulatedRobot robot = SimulatedRobot.attach(sw, root);

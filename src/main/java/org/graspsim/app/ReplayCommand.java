@@ -39,6 +39,9 @@ import picocli.CommandLine.Spec;
                 + " directory) unless --world gives it. Exit code 0 on success, 2 for bad input"
                 + " or no display."})
 final class ReplayCommand implements Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Parameters(index = "0", paramLabel = "LOG.xml", description = "the simulation log")
     private Path log;
 
@@ -106,7 +109,7 @@ final class ReplayCommand implements Callable<Integer> {
         Robots.Setup setup = Robots.Setup.defaults().withRoot(root);
         SimulatedWorld sw = null;
         if (robot.equals("sim")) {
-            sw = SimulatedWorld.of(WorldArgument.load(worldFile(LogReader.read(log, s -> { }))));
+            sw = SimulatedWorld.of(engine.apply(WorldArgument.load(worldFile(LogReader.read(log, s -> { })))));
             setup = setup.withWorld(sw);
         }
         try (Robot r = Robots.open(robot, setup)) {

@@ -20,6 +20,9 @@ import picocli.CommandLine.Spec;
         description = {"Runs a world headless, as fast as possible, and prints a summary:"
                 + " simulated time, steps, steps per second, contacts."})
 final class RunCommand implements Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Parameters(index = "0", paramLabel = "WORLD.xml", description = "the world file")
     private Path world;
 
@@ -73,7 +76,7 @@ final class RunCommand implements Callable<Integer> {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(),
                     "--iterations must be in 1..1000, was " + iterations);
         }
-        SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
+        SimulatedWorld sw = SimulatedWorld.of(engine.apply(WorldArgument.load(world)));
         Simulator sim = sw.simulator();
         if (loadState != null) {
             for (String inexact : StateFile.read(loadState).restore(sw, loadState)) {
@@ -103,8 +106,9 @@ final class RunCommand implements Callable<Integer> {
         }
         double wall = (System.nanoTime() - start) / 1e9;
         PrintWriter out = spec.commandLine().getOut();
-        out.printf(Locale.ROOT, "world %s: %d bodies, %d joints%n", world,
-                sim.physics().bodies().size(), sim.physics().joints().size());
+        out.printf(Locale.ROOT, "world %s: %d bodies, %d joints, %s engine%n", world,
+                sim.physics().bodies().size(), sim.physics().joints().size(),
+                sim.physics().engine());
         out.printf(Locale.ROOT, "simulated %.4f s in %d steps of %.5f s, %d solver iterations%n",
                 sim.time(), sim.steps(), sim.timestep(), sim.iterations());
         out.printf(Locale.ROOT, "wall time %.3f s: %.0f steps per second, %.2f x real time%n",

@@ -28,6 +28,9 @@ import picocli.CommandLine.Spec;
                 + " Xvfb) and writes it as PNG.",
             "Exit code 0 on success, 2 for bad input or when there is no display."})
 final class ScreenshotCommand implements Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Parameters(index = "0", paramLabel = "WORLD.xml", description = "the world file")
     private Path world;
 
@@ -72,7 +75,7 @@ final class ScreenshotCommand implements Callable<Integer> {
         int[] wh = WindowSize.parse(size, spec.commandLine(), "--size");
         Optional<Camera> explicit = camera == null ? Optional.empty() : Optional.of(parseCamera());
         AssembledWorld w = WorldArgument.load(world);
-        SimulatedWorld sw = SimulatedWorld.of(w);
+        SimulatedWorld sw = SimulatedWorld.of(engine.apply(w));
         Simulator sim = sw.simulator();
         sim.step(time);
         SceneSnapshot snapshot = SceneSnapshot.capture(sim, SceneSnapshot.Status.IDLE,

@@ -41,6 +41,9 @@ import picocli.CommandLine.Spec;
                 + " (default 10) while you move every joint of your hand to its limits, and"
                 + " saves a calibration file for this world's robot."})
 final class TeleopCommand implements Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Parameters(index = "0", paramLabel = "WORLD.xml", description = "the world file")
     private Path world;
 
@@ -84,7 +87,7 @@ final class TeleopCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         checkArguments();
-        SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
+        SimulatedWorld sw = SimulatedWorld.of(engine.apply(WorldArgument.load(world)));
         SimulatedRobot robot = SimulatedRobot.attach(sw, root);
         TargetMapping mapping = calibrate == null ? loadMapping() : null;
         PrintWriter out = spec.commandLine().getOut();

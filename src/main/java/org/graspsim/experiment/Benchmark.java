@@ -24,21 +24,49 @@ import org.graspsim.record.LogWriter;
 import org.graspsim.record.Recorder;
 import org.graspsim.sim.Simulator;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 
 /**
- * The speed and memory benchmark ({@code graspsim bench}): steps per second of a world at the
- * thesis's settings (1/500 s, 80 iterations) with free fingers and with contact, the share of
- * time spent outside JBullet's own stepping, the time to read and prepare a 100,000-triangle
- * mesh, and the memory a 10-minute recording at 500 Hz holds. Every figure is the median of
- * several runs after a warm-up.
+ * The speed and memory benchmark ({@code graspsim bench}): per physics engine, the real-time
+ * factor of the free world at its own settings, steps per second of a world at the thesis's
+ * settings (1/500 s, 80 iterations) with free fingers and with contact, and the share of time
+ * spent outside the engine's own stepping (measured through the seam: {@link
+ * org.graspsim.physics.PhysicsWorld#engineNanos}); once, the time to read and prepare a
+ * 100,000-triangle mesh, and the memory a 10-minute recording at 500 Hz holds. Every figure is
+ * the median of several runs after a warm-up; the engines run back to back in one JVM, so their
+ * ratios cancel most of the machine's noise.
  */
 public final class Benchmark {
-    /** One result. */
-    public record Metric(String name, double value, String unit, String note) {}
+    /**
+     * One result.
+     *
+     * @param name the metric
+     * @param engine the engine it was measured on, or null when it does not depend on one
+     * @param value the figure
+     * @param unit its unit
+     * @param note what was measured
+     */
+    public record Metric(String name, PhysicsEngine engine, double value, String unit,
+            String note) {}
 
-    /** Settings. */
+    /**
+     * Settings.
+     *
+     * @param freeWorld world with free fingers
+     * @param contactWorld world with contact
+     * @param runs runs per figure
+     * @param seconds simulated seconds per speed run
+     * @param recordingSeconds the recording's length, s
+     * @param scratch a scratch directory
+     * @param engines the engines to measure, in order
+     */
     public record Settings(Path freeWorld, Path contactWorld, int runs, double seconds,
-            double recordingSeconds, Path scratch) {}
+            double recordingSeconds, Path scratch, List<PhysicsEngine> engines) {
+        /** Copies the list. */
+        public Settings {
+            engines = List.copyOf(engines);
+        }
+    }
 
     private final Settings settings;
     private final java.io.PrintWriter progress;
@@ -61,35 +89,47 @@ public final class Benchmark {
      */
     public List<Metric> run() {
         List<Metric> out = new ArrayList<>();
-        Speed free = speed(settings.freeWorld());
-        out.add(new Metric("steps_per_second_free", free.stepsPerSecond, "1/s",
-                settings.freeWorld().toString()));
-        Speed contact = speed(settings.contactWorld());
-        out.add(new Metric("steps_per_second_contact", contact.stepsPerSecond, "1/s",
-                settings.contactWorld() + ", " + contact.contacts + " contact points"));
-        out.add(new Metric("overhead_fraction", contact.overhead, "1",
-                "time outside JBullet's stepSimulation, contact world"));
-        out.add(new Metric("bare_steps_per_second_contact", contact.bareStepsPerSecond, "1/s",
-                "the same compiled world stepped with bare stepSimulation calls"));
-        out.add(new Metric("mesh_100k_load_seconds", meshSeconds(), "s",
+        for (PhysicsEngine e : settings.engines()) {
+            progress.println("engine " + e + ":");
+            Speed own = speed(settings.freeWorld(), e, false);
+            out.add(new Metric("realtime_factor_own_settings", e, own.realTimeFactor, "x",
+                    settings.freeWorld() + " at its own timestep and iterations, overhead "
+                            + String.format(Locale.ROOT, "%.3f", own.overhead)));
+            Speed free = speed(settings.freeWorld(), e, true);
+            out.add(new Metric("steps_per_second_free", e, free.stepsPerSecond, "1/s",
+                    settings.freeWorld().toString()));
+            Speed contact = speed(settings.contactWorld(), e, true);
+            out.add(new Metric("steps_per_second_contact", e, contact.stepsPerSecond, "1/s",
+                    settings.contactWorld() + ", " + contact.contacts + " contact points"));
+            out.add(new Metric("overhead_fraction", e, contact.overhead, "1",
+                    "time outside the engine's own stepping, contact world"));
+            out.add(new Metric("bare_steps_per_second_contact", e, contact.bareStepsPerSecond,
+                    "1/s", "the same compiled world stepped by the engine alone"));
+        }
+        out.add(new Metric("mesh_100k_load_seconds", null, meshSeconds(), "s",
                 "read + mass properties + convexity + 64-point hull of a 100,000-triangle OFF"));
-        out.add(new Metric("recording_10min_memory_mb", recordingMemory(), "MB",
+        out.add(new Metric("recording_10min_memory_mb", null, recordingMemory(), "MB",
                 "heap growth while writing " + settings.recordingSeconds() + " s at 500 Hz"));
         return out;
     }
 
     private record Speed(double stepsPerSecond, double overhead, double bareStepsPerSecond,
-            int contacts) {}
+            int contacts, double realTimeFactor) {}
 
-    private Speed speed(Path world) {
-        int steps = (int) Math.round(settings.seconds() * 500);
+    private Speed speed(Path world, PhysicsEngine engine, boolean thesis) {
         double[] sps = new double[settings.runs()];
         double[] overhead = new double[settings.runs()];
         double[] bare = new double[settings.runs()];
+        double timestep = 0;
         int contacts = 0;
         for (int warm = -1; warm < settings.runs(); warm++) {
-            SimulatedWorld w = thesisSettings(SimulatedWorld.load(world));
+            SimulatedWorld w = SimulatedWorld.load(world, engine);
+            if (thesis) {
+                thesisSettings(w);
+            }
             Simulator sim = w.simulator();
+            timestep = sim.timestep();
+            int steps = (int) Math.round(settings.seconds() / timestep);
             sim.step(0.2); // settle into contact
             long b0 = w.physics().engineNanos();
             long t0 = System.nanoTime();
@@ -108,11 +148,13 @@ public final class Benchmark {
                 sps[warm] = steps / (total / 1e9);
                 overhead[warm] = 1 - (double) bullet / total;
                 bare[warm] = steps / (bareNanos / 1e9);
-                progress.printf(Locale.ROOT, "  %s run %d: %.0f steps/s, overhead %.3f%n",
-                        world.getFileName(), warm + 1, sps[warm], overhead[warm]);
+                progress.printf(Locale.ROOT, "  %s%s run %d: %.0f steps/s, overhead %.3f%n",
+                        world.getFileName(), thesis ? "" : " (own settings)", warm + 1,
+                        sps[warm], overhead[warm]);
             }
         }
-        return new Speed(median(sps), median(overhead), median(bare), contacts);
+        return new Speed(median(sps), median(overhead), median(bare), contacts,
+                median(sps) * timestep);
     }
 
     private static SimulatedWorld thesisSettings(SimulatedWorld w) {

@@ -95,6 +95,7 @@ public final class StateReport {
             w.writeCharacters("\n");
             w.writeStartElement("report");
             w.writeAttribute("world", worldName);
+            w.writeAttribute("engine", sim.physics().engine().xmlName());
             w.writeAttribute("time", num(sim.time()));
             w.writeAttribute("steps", Long.toString(sim.steps()));
             w.writeAttribute("timestep", num(sim.timestep()));

@@ -16,6 +16,9 @@ import org.graspsim.physics.PhysicsBody;
  * rotation along the body frame's axes.
  */
 final class Bullet3Body extends PhysicsBody {
+    /** Bullet's activation state of a body taken out of the simulation. */
+    private static final int DISABLE_SIMULATION = 5;
+
     private final PhysicsRigidBody rigidBody;
     private final Vector3f scratchVector = new Vector3f();
     private final Matrix3f scratchMatrix = new Matrix3f();
@@ -111,10 +114,16 @@ final class Bullet3Body extends PhysicsBody {
         }
     }
 
+    /**
+     * Also true once Bullet has taken the body out of the simulation: it does that (activation
+     * state DISABLE_SIMULATION) when the body's swept bounding box grows beyond 10⁶ units, i.e.
+     * when it would move about 10⁶ cm in one step, and the body then freezes where it was.
+     */
     @Override
     protected boolean divergedBeyond(double bound) {
         Vector3f v = rigidBody.getPhysicsLocation(scratchVector);
         boolean bad = !(Math.abs(v.x) < bound && Math.abs(v.y) < bound && Math.abs(v.z) < bound);
+        bad |= rigidBody.getActivationState() == DISABLE_SIMULATION;
         if (rigidBody.isDynamic()) {
             rigidBody.getLinearVelocity(v);
             bad |= !Float.isFinite(v.x) || !Float.isFinite(v.y) || !Float.isFinite(v.z);
