@@ -27,6 +27,17 @@ final class EngineOption {
     }
 
     /**
+     * The engine given, or JBullet (the experiments and scenarios build every world on one
+     * engine and name it in results.csv).
+     *
+     * @return the engine
+     */
+    PhysicsEngine engineOrDefault() {
+        PhysicsEngine e = engine();
+        return e == null ? PhysicsEngine.JBULLET : e;
+    }
+
+    /**
      * The world on the engine given, or as it is.
      *
      * @param world the loaded world

@@ -27,6 +27,9 @@ import picocli.CommandLine.Spec;
             "Exit codes: 0 every criterion passes; 1 a criterion fails or could not be run"
                 + " (a world it needs does not exist yet); 2 bad input."})
 final class ExperimentCommand implements Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Parameters(index = "0", paramLabel = "NAME", description = "the experiment")
     private String name;
 
@@ -57,7 +60,8 @@ final class ExperimentCommand implements Callable<Integer> {
         }
         Path dir = out != null ? out : Path.of("experiments", name);
         PrintWriter o = spec.commandLine().getOut();
-        Outcome outcome = execute(e, new ExperimentSettings(quick, dir, worlds, scenarios), o);
+        Outcome outcome = execute(e, new ExperimentSettings(quick, dir, worlds, scenarios,
+                engine.engineOrDefault()), o);
         o.println(name + ": " + switch (outcome) {
             case PASSED -> "PASS";
             case FAILED -> "FAIL (a criterion is missed)";

@@ -26,6 +26,9 @@ import picocli.CommandLine.Spec;
             "Exit codes: 0 the scenario passes; 1 it fails; 2 bad input (every problem of the"
                 + " file is listed with its line)."})
 final class ScenarioCommand implements Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Parameters(index = "0", paramLabel = "FILE", description = "the scenario file")
     private Path file;
 
@@ -74,7 +77,7 @@ final class ScenarioCommand implements Callable<Integer> {
                 every);
         Path parent = file.toAbsolutePath().getParent();
         Outcome outcome = ExperimentCommand.execute(e, new ExperimentSettings(quick, dir, parent,
-                parent), o);
+                parent, engine.engineOrDefault()), o);
         o.println(name + ": " + (outcome == Outcome.PASSED ? "PASS" : "FAIL") + "; report in "
                 + dir.resolve("report.md") + (record != null ? "; log in " + record : ""));
         return outcome == Outcome.PASSED ? Main.OK : Main.INTERNAL_ERROR;

@@ -6,6 +6,7 @@ import java.util.List;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.sim.SimulatedRobot;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 
 /**
  * One arm swing of thesis 7.1.2: every joint at 0°; at 0.5 s the arm's S2 is commanded to −10°,
@@ -66,10 +67,11 @@ final class ArmSwing {
      * @param world the world file (with an arm root "arm" that has S2 and a hand root "hand"
      *     that has FFJ3)
      * @param settings the steps per second and iterations
+     * @param engine the physics engine
      * @return the trace
      */
-    static Trace run(Path world, SimSettings settings) {
-        SimulatedWorld w = settings.load(world);
+    static Trace run(Path world, SimSettings settings, PhysicsEngine engine) {
+        SimulatedWorld w = settings.load(world, engine);
         SimulatedRobot arm = SimulatedRobot.attach(w, "arm");
         SimulatedRobot hand = SimulatedRobot.attach(w, "hand");
         Joint s2 = arm.requireJoint("S2");

@@ -54,7 +54,7 @@ public final class ArmSwingExperiment implements Experiment {
         List<SimSettings> all = new ArrayList<>(timestepSweep);
         iterationSweep.stream().filter(s -> !all.contains(s)).forEach(all::add);
         for (SimSettings s : all) {
-            ArmSwing.Trace t = ArmSwing.run(world, s);
+            ArmSwing.Trace t = ArmSwing.run(world, s, run.engine());
             traces.put(s, t);
             run.progress("%s: max FFJ3 error %.3f deg at %.3f s (%d/%d)", s, t.maxError(),
                     t.maxErrorTime(), traces.size(), all.size());

@@ -48,6 +48,15 @@ public final class ExperimentRun {
     }
 
     /**
+     * The physics engine every world of the run is built on.
+     *
+     * @return the engine
+     */
+    public org.graspsim.world.PhysicsEngine engine() {
+        return settings.engine();
+    }
+
+    /**
      * Whether this is the reduced sweep.
      *
      * @return true for {@code --quick}
@@ -195,8 +204,8 @@ public final class ExperimentRun {
     public Outcome finish() {
         Outcome outcome = Outcome.of(rows);
         List<String> csv = new ArrayList<>();
-        csv.add(ResultRow.CSV_HEADER);
-        rows.forEach(r -> csv.add(r.csv()));
+        csv.add(ResultRow.CSV_HEADER + ",engine");
+        rows.forEach(r -> csv.add(r.csv() + "," + settings.engine().xmlName()));
         Csv.writeLines(settings.out().resolve("results.csv"), csv);
         double wall = (System.nanoTime() - startNanos) / 1e9;
         String md = new MarkdownReport(experiment, settings, rows, criteria, notes, files, wall,

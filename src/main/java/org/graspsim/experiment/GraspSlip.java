@@ -8,6 +8,7 @@ import org.graspsim.physics.PhysicsBody;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.sim.SimulatedRobot;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 
 /**
  * One run of thesis 7.1.3: a grasped object is held for a while, with the arm still or with its
@@ -52,11 +53,13 @@ final class GraspSlip {
      * @param settings steps per second and iterations
      * @param seconds how long to hold, s
      * @param armMoving whether S2 swings meanwhile
+     * @param engine the physics engine
      * @return the slide
      * @throws InputException if the world lacks the object or the palm
      */
-    static Slide run(Path world, SimSettings settings, double seconds, boolean armMoving) {
-        SimulatedWorld w = settings.load(world);
+    static Slide run(Path world, SimSettings settings, double seconds, boolean armMoving,
+            PhysicsEngine engine) {
+        SimulatedWorld w = settings.load(world, engine);
         PhysicsBody object = body(w, OBJECT, world);
         PhysicsBody palm = body(w, PALM, world);
         Optional<SimulatedRobot> arm = armMoving ? Optional.of(SimulatedRobot.attach(w, "arm"))

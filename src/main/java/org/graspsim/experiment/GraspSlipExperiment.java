@@ -54,7 +54,7 @@ public final class GraspSlipExperiment implements Experiment {
             run.note("**Not run:** `" + world + "` does not exist yet.");
             return;
         }
-        boolean arm = GraspSlip.hasArm(SimulatedWorld.load(world));
+        boolean arm = GraspSlip.hasArm(SimulatedWorld.load(world, run.engine()));
         run.note(String.format(Locale.ROOT, "World `%s`: the grasp is the world's own (its"
                 + " initial joint positions and held targets); measured is how far the body"
                 + " `%s` moves in the frame of `%s` in %.0f s (and the part of it along gravity)."
@@ -68,8 +68,8 @@ public final class GraspSlipExperiment implements Experiment {
         List<String> fellStill = new ArrayList<>();
         List<String> fellMoving = new ArrayList<>();
         for (SimSettings s : sweep(run.quick())) {
-            GraspSlip.Slide still = GraspSlip.run(world, s, seconds, false);
-            GraspSlip.Slide moving = arm ? GraspSlip.run(world, s, seconds, true)
+            GraspSlip.Slide still = GraspSlip.run(world, s, seconds, false, run.engine());
+            GraspSlip.Slide moving = arm ? GraspSlip.run(world, s, seconds, true, run.engine())
                     : new GraspSlip.Slide(Double.NaN, Double.NaN, true);
             run.progress("%s: slide %.3f cm arm still%s, %.3f cm arm moving%s", s,
                     still.slide(), still.held() ? "" : " (fell out)", moving.slide(),

@@ -125,7 +125,7 @@ public final class ScenarioExperiment implements Experiment {
         for (Scenario s : scenarios) {
             ScenarioResult result;
             try (Rig rig = target == Target.MOCK ? Rig.mock(s)
-                    : Rig.simulated(s, record, every)) {
+                    : Rig.simulated(s, record, every, run.engine())) {
                 run.progress("%s on the %s, %.1f simulated s", s.name(),
                         target == Target.MOCK ? "mock" : "simulator", s.duration(run.quick()));
                 result = ScenarioRunner.run(s, rig, run.quick(), line -> run.progress("%s",

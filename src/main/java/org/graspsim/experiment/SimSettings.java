@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import org.graspsim.core.InputException;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 
 /**
  * The two accuracy parameters of the simulation that chapter 7 varies (thesis 7.1): the number
@@ -54,11 +55,23 @@ record SimSettings(int stepsPerSecond, int iterations) {
      * @throws InputException if the file does not exist or is broken
      */
     SimulatedWorld load(Path file) {
+        return load(file, null);
+    }
+
+    /**
+     * Loads a world on an engine and applies these settings.
+     *
+     * @param file the world file
+     * @param engine the engine, null for the world's own
+     * @return the world at time 0
+     * @throws InputException if the file does not exist or is broken
+     */
+    SimulatedWorld load(Path file, PhysicsEngine engine) {
         if (!Files.isRegularFile(file)) {
             throw new InputException(file + ": no such world file (the experiments read their"
                     + " worlds from the directory given by --worlds)");
         }
-        SimulatedWorld w = SimulatedWorld.load(file);
+        SimulatedWorld w = SimulatedWorld.load(file, engine);
         apply(w);
         return w;
     }

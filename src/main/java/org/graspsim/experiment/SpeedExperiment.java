@@ -115,7 +115,7 @@ public final class SpeedExperiment implements Experiment {
 
     private static List<Point> measure(ExperimentRun run, Condition c, Path world,
             List<SimSettings> settings, double seconds) {
-        SimulatedWorld w = SimSettings.THESIS.load(world);
+        SimulatedWorld w = SimSettings.THESIS.load(world, run.engine());
         SimulatedRobot hand = SimulatedRobot.attach(w, "hand");
         List<Joint> j3 = new ArrayList<>();
         if (c == Condition.FREE) {

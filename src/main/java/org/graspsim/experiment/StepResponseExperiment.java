@@ -48,7 +48,8 @@ public final class StepResponseExperiment implements Experiment {
     public void run(ExperimentRun run) {
         double settle = run.quick() ? 1.0 : 2.0;
         double record = run.quick() ? 1.5 : 4.0;
-        SimulatedWorld world = SimSettings.THESIS.load(run.world("default.xml"));
+        SimulatedWorld world = SimSettings.THESIS.load(run.world("default.xml"),
+                run.engine());
         run.note(String.format(Locale.ROOT, "World `default.xml` at %s. Each step: the finger is"
                 + " brought to the start angle through MFJ0 (J0 = J1 + J2, split evenly onto the"
                 + " J1 and J2 controllers), left %.1f s to settle, then the target is changed and"

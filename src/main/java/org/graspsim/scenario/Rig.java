@@ -7,6 +7,7 @@ import java.util.Set;
 import org.graspsim.robot.Robot;
 import org.graspsim.robot.mock.MockRobot;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 
 /**
  * Robots stepped one fixed step at a time from the calling thread, so that a program written
@@ -93,7 +94,21 @@ public interface Rig extends AutoCloseable {
      * @throws org.graspsim.core.InputException if the world or a robot root is broken
      */
     static Rig simulated(Scenario scenario, Optional<Path> record, int every) {
-        SimulatedWorld world = SimulatedWorld.load(scenario.world());
+        return simulated(scenario, record, every, null);
+    }
+
+    /**
+     * A scenario's world on the simulator on a given engine.
+     *
+     * @param scenario the scenario
+     * @param record a log file to record into, if wanted
+     * @param every record every Nth step (&ge; 1)
+     * @param engine the physics engine, null for the world's own
+     * @return the rig at time 0
+     */
+    public static Rig simulated(Scenario scenario, Optional<Path> record, int every,
+            PhysicsEngine engine) {
+        SimulatedWorld world = SimulatedWorld.load(scenario.world(), engine);
         world.simulator().setTimestep(scenario.stepLength());
         world.simulator().setIterations(scenario.solverIterations());
         return simulated(world, scenario.robotRoots(), record, every);

@@ -24,6 +24,10 @@ final class Bullet3Body extends PhysicsBody {
     private final Matrix3f scratchMatrix = new Matrix3f();
     /** torques applied since the last step, as given to Bullet (for state snapshots) */
     private final List<float[]> pendingTorques = new ArrayList<>();
+    /** the pose and velocities as of the last step, read once (each read is a JNI call) */
+    private Pose cachedPose;
+    private Vec3 cachedLinear;
+    private Vec3 cachedAngular;
     /** a kinematic body's last move: from, to (Libbulletjme does not give its velocity) */
     private Pose movedFrom;
     private Pose movedTo;
@@ -42,12 +46,25 @@ final class Bullet3Body extends PhysicsBody {
         movedTo = pose;
         rigidBody.setPhysicsLocation(Jme.vector(pose.position()));
         rigidBody.setPhysicsRotation(Jme.matrix(pose.rotation()));
+        stale();
+    }
+
+    /** Forgets the cached pose and velocities (after a step, a move or a restore). */
+    void stale() {
+        cachedPose = null;
+        cachedLinear = null;
+        cachedAngular = null;
     }
 
     @Override
     public Pose pose() {
-        return Jme.pose(rigidBody.getPhysicsLocation(scratchVector),
-                rigidBody.getPhysicsRotationMatrix(scratchMatrix));
+        Pose p = cachedPose;
+        if (p == null) {
+            p = Jme.pose(rigidBody.getPhysicsLocation(scratchVector),
+                    rigidBody.getPhysicsRotationMatrix(scratchMatrix));
+            cachedPose = p;
+        }
+        return p;
     }
 
     /** Kinematic bodies: the velocity of their last move; static bodies: zero. */
@@ -56,7 +73,12 @@ final class Bullet3Body extends PhysicsBody {
         if (!rigidBody.isDynamic()) {
             return isKinematic() ? kinematicLinear : Vec3.ZERO;
         }
-        return Jme.vec3(rigidBody.getLinearVelocity(scratchVector));
+        Vec3 v = cachedLinear;
+        if (v == null) {
+            v = Jme.vec3(rigidBody.getLinearVelocity(scratchVector));
+            cachedLinear = v;
+        }
+        return v;
     }
 
     /** Kinematic bodies: the velocity of their last move; static bodies: zero. */
@@ -65,7 +87,12 @@ final class Bullet3Body extends PhysicsBody {
         if (!rigidBody.isDynamic()) {
             return isKinematic() ? kinematicAngular : Vec3.ZERO;
         }
-        return Jme.vec3(rigidBody.getAngularVelocity(scratchVector));
+        Vec3 v = cachedAngular;
+        if (v == null) {
+            v = Jme.vec3(rigidBody.getAngularVelocity(scratchVector));
+            cachedAngular = v;
+        }
+        return v;
     }
 
     /**
@@ -103,6 +130,7 @@ final class Bullet3Body extends PhysicsBody {
         rigidBody.setLinearVelocity(Jme.vector(linear));
         rigidBody.setAngularVelocity(Jme.vector(angular));
         rigidBody.activate();
+        stale();
     }
 
     @Override
@@ -121,14 +149,16 @@ final class Bullet3Body extends PhysicsBody {
      */
     @Override
     protected boolean divergedBeyond(double bound) {
-        Vector3f v = rigidBody.getPhysicsLocation(scratchVector);
-        boolean bad = !(Math.abs(v.x) < bound && Math.abs(v.y) < bound && Math.abs(v.z) < bound);
+        Vec3 p = pose().position();
+        boolean bad = !(Math.abs(p.x()) < bound && Math.abs(p.y()) < bound
+                && Math.abs(p.z()) < bound);
         bad |= rigidBody.getActivationState() == DISABLE_SIMULATION;
         if (rigidBody.isDynamic()) {
-            rigidBody.getLinearVelocity(v);
-            bad |= !Float.isFinite(v.x) || !Float.isFinite(v.y) || !Float.isFinite(v.z);
-            rigidBody.getAngularVelocity(v);
-            bad |= !Float.isFinite(v.x) || !Float.isFinite(v.y) || !Float.isFinite(v.z);
+            Vec3 v = linearVelocity();
+            Vec3 w = angularVelocity();
+            bad |= !Double.isFinite(v.x()) || !Double.isFinite(v.y()) || !Double.isFinite(v.z())
+                    || !Double.isFinite(w.x()) || !Double.isFinite(w.y())
+                    || !Double.isFinite(w.z());
         }
         return bad;
     }

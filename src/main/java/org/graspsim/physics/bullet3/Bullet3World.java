@@ -65,6 +65,7 @@ final class Bullet3World extends PhysicsWorld {
     protected void afterStep() {
         for (Bullet3Body b : bbodies) {
             b.forcesCleared();
+            b.stale();
         }
         for (Bullet3Body b : kinematic) {
             b.kinematicStepDone(lastStep);
@@ -251,6 +252,9 @@ final class Bullet3World extends PhysicsWorld {
             rb.setAngularVelocity(new Vector3f(v[3], v[4], v[5]));
             b.restorePendingTorques(s.pendingTorques());
             rb.setDeactivationTime(s.engineFloats()[0]);
+        }
+        for (Bullet3Body b : bbodies) {
+            b.stale();
         }
         List<String> lost = new ArrayList<>();
         if (!state.manifolds().isEmpty()) {
