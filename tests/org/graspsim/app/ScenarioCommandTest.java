@@ -48,7 +48,7 @@ class ScenarioCommandTest {
         List<String> results = Files.readAllLines(out.resolve("results.csv"));
         assertEquals(2, results.size(), results.toString());
         assertTrue(results.get(1).startsWith("scenario,hand/ff/distal turned relative to hand,")
-                && results.get(1).endsWith(",deg,,pass"), results.get(1));
+                && results.get(1).endsWith(",deg,,pass,jbullet"), results.get(1));
         assertTrue(Files.isRegularFile(out.resolve("bend.csv")));
         assertTrue(Files.readString(out.resolve("report.md")).contains("Scenario `bend`"));
         var summary = LogReader.read(log, step -> { });

@@ -48,11 +48,12 @@ final class ResultsFiles {
     /** Reads results.csv, checking its header. */
     static List<Row> results(Path dir) throws IOException {
         List<String> lines = Files.readAllLines(dir.resolve("results.csv"));
-        assertEquals("experiment,parameter,setting,value,unit,thesis_value,pass", lines.get(0));
+        assertEquals("experiment,parameter,setting,value,unit,thesis_value,pass,engine",
+                lines.get(0));
         List<Row> rows = new ArrayList<>();
         for (String line : lines.subList(1, lines.size())) {
             List<String> f = fields(line);
-            assertEquals(7, f.size(), "fields of: " + line);
+            assertEquals(8, f.size(), "fields of: " + line);
             rows.add(new Row(f.get(0), f.get(1), f.get(2), f.get(3), f.get(4), f.get(5),
                     f.get(6)));
         }
