@@ -13,11 +13,17 @@ import java.util.List;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 import org.junit.jupiter.api.io.TempDir;
 
 /** Mesh geometry in running worlds (thesis 6.1.3, 6.2). Units: cm, g, s. */
 class MeshBodiesTest {
+    /** the engine of the parameterised test running (one instance per test) */
+    private PhysicsEngine engine = PhysicsEngine.JBULLET;
+
     @TempDir
     Path dir;
 
@@ -52,8 +58,10 @@ class MeshBodiesTest {
               <instance name="table" prototype="table"><position>0 72 0</position></instance>
             """;
 
-    @Test
-    void meshCubeRestsLikeTheBoxPrimitive() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void meshCubeRestsLikeTheBoxPrimitive(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         write("cube.obj", CUBE_OBJ);
         Path world = write("w.xml", """
                 <world>
@@ -68,7 +76,7 @@ class MeshBodiesTest {
                   <instance name="b" prototype="boxcube"><position>12 75 0</position></instance>
                 </world>
                 """.formatted(TABLE));
-        SimulatedWorld w = SimulatedWorld.load(world);
+        SimulatedWorld w = SimulatedWorld.load(world, engine);
         PhysicsBody m = w.physics().body("m").orElseThrow();
         // centre of mass of the scaled mesh cube at (2, 2, 2) in its prototype frame
         assertTrue(m.bodyFrameInPrototype().position().distance(new Vec3(2, 2, 2)) < 1e-9);
@@ -131,7 +139,7 @@ class MeshBodiesTest {
                   <instance name="cube" prototype="cube"><position>0 0 8</position></instance>
                 </world>
                 """.formatted(!dynamicPlate, edge, edge, edge));
-        SimulatedWorld w = SimulatedWorld.load(world);
+        SimulatedWorld w = SimulatedWorld.load(world, engine);
         PhysicsBody plate = w.physics().body("plate").orElseThrow();
         MeshInfo info = plate.meshes().get(0);
         assertEquals(dynamicPlate ? "concave-gimpact" : "concave-bvh", info.collision(),
@@ -142,14 +150,18 @@ class MeshBodiesTest {
         return cube.pose().position().z();
     }
 
-    @Test
-    void staticConcavePlateLetsA4cmCubeThroughItsHoleAndStopsA6cmCube() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void staticConcavePlateLetsA4cmCubeThroughItsHoleAndStopsA6cmCube(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         assertTrue(pushThrough(4, false) < -5, "the 4 cm cube passed the 5 cm hole");
         assertTrue(pushThrough(6, false) > 3, "the 6 cm cube was stopped");
     }
 
-    @Test
-    void dynamicConcavePlateCollidesThroughGImpact() throws IOException {
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void dynamicConcavePlateCollidesThroughGImpact(PhysicsEngine engine) throws IOException {
+        this.engine = engine;
         assertTrue(pushThrough(4, true) < -5, "the 4 cm cube passed the 5 cm hole");
         assertTrue(pushThrough(6, true) > 3, "the 6 cm cube was stopped");
     }
@@ -166,7 +178,7 @@ class MeshBodiesTest {
                   <instance name="bowl" prototype="bowl"/>
                 </world>
                 """);
-        PhysicsBody b = SimulatedWorld.load(world).physics().body("bowl").orElseThrow();
+        PhysicsBody b = SimulatedWorld.load(world, engine).physics().body("bowl").orElseThrow();
         assertTrue(b.meshes().get(0).surfaceMethod());
         // five unit squares: centroid of their centres, area-weighted (thesis eq. 6.2)
         Vec3 expected = new Vec3(0.5, 0.4, 0.5);
@@ -221,7 +233,7 @@ class MeshBodiesTest {
                   <instance name="c" prototype="c"/>
                 </world>
                 """);
-        PhysicsBody b = SimulatedWorld.load(world).physics().body("c").orElseThrow();
+        PhysicsBody b = SimulatedWorld.load(world, engine).physics().body("c").orElseThrow();
         assertTrue(b.bodyFrameInPrototype().position().distance(new Vec3(0.5, 0.2, 0.5)) < 1e-9);
     }
 
@@ -237,7 +249,7 @@ class MeshBodiesTest {
                 </world>
                 """);
         InputFileException e = assertThrows(InputFileException.class,
-                () -> SimulatedWorld.load(world));
+                () -> SimulatedWorld.load(world, engine));
         assertTrue(e.getMessage().contains("w.xml:3:"), e.getMessage());
         assertTrue(e.getMessage().contains("bad.obj:4"), e.getMessage());
     }
