@@ -28,16 +28,26 @@ class BenchCommandTest {
                 """);
         CommandLineTest.Result r = CommandLineTest.run("bench", "--free-world", world.toString(),
                 "--contact-world", world.toString(), "--runs", "1", "--seconds", "0.1",
-                "--recording-seconds", "2", "--out", dir.toString());
+                "--recording-seconds", "2", "--engine", "all", "--out", dir.toString());
         assertEquals(0, r.code(), r.err());
         List<String> lines = Files.readAllLines(dir.resolve("bench.csv"));
-        assertEquals("metric,value,unit", lines.get(0));
-        for (String metric : List.of("steps_per_second_free", "steps_per_second_contact",
-                "overhead_fraction", "mesh_100k_load_seconds", "recording_10min_memory_mb")) {
-            assertTrue(lines.stream().anyMatch(l -> l.startsWith(metric + ",")), metric);
+        assertEquals("metric,engine,value,unit", lines.get(0));
+        for (String engine : List.of("jbullet", "bullet3")) {
+            for (String metric : List.of("realtime_factor_own_settings", "steps_per_second_free",
+                    "steps_per_second_contact", "overhead_fraction")) {
+                assertTrue(lines.stream().anyMatch(l -> l.startsWith(metric + "," + engine
+                        + ",")), metric + " on " + engine);
+            }
+            double overhead = lines.stream()
+                    .filter(l -> l.startsWith("overhead_fraction," + engine + ","))
+                    .mapToDouble(l -> Double.parseDouble(l.split(",")[2])).findFirst()
+                    .orElseThrow();
+            assertTrue(overhead >= 0 && overhead < 1, "a fraction: " + overhead);
         }
-        double overhead = lines.stream().filter(l -> l.startsWith("overhead_fraction,"))
-                .mapToDouble(l -> Double.parseDouble(l.split(",")[1])).findFirst().orElseThrow();
-        assertTrue(overhead >= 0 && overhead < 1, "a fraction: " + overhead);
+        for (String metric : List.of("mesh_100k_load_seconds", "recording_10min_memory_mb")) {
+            assertTrue(lines.stream().anyMatch(l -> l.startsWith(metric + ",,")), metric);
+        }
+        assertTrue(r.out().matches("(?s).*steps_per_second_free +bullet3 .* [0-9.]+x .*"),
+                "a ratio column on bullet3's rows: " + r.out());
     }
 }

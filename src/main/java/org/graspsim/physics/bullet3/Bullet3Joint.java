@@ -20,13 +20,19 @@ final class Bullet3Joint extends org.graspsim.physics.PhysicsJoint {
     static final int HINGE_DOF = 5;
 
     private final PhysicsJoint constraint;
-    private final Bullet3Body child;
+    /** the hinge's motor, fetched once; null for other joints */
+    private final RotationMotor motor;
+    /** the motor's settings as last given to Bullet, so unchanged ones cost no JNI call */
+    private boolean givenOn;
+    private float givenVelocity = Float.NaN;
+    private float givenTorque = Float.NaN;
 
     Bullet3Joint(JointPlan plan, Bullet3Body parent, Bullet3Body child, Pose frameInParent,
             Pose frameInChild, PhysicsJoint constraint, boolean kinematic) {
         super(plan, parent, child, frameInParent, frameInChild, kinematic);
         this.constraint = constraint;
-        this.child = child;
+        this.motor = plan.type() == JointType.HINGE && constraint instanceof New6Dof d
+                ? d.getRotationMotor(2) : null;
     }
 
     private New6Dof hinge() {
@@ -35,18 +41,27 @@ final class Bullet3Joint extends org.graspsim.physics.PhysicsJoint {
 
     @Override
     protected boolean setMotor(boolean on, double targetVelocity, double maxTorque, double dt) {
-        New6Dof h = hinge();
-        if (h == null) {
+        RotationMotor m = motor;
+        if (m == null) {
             return false;
         }
-        RotationMotor m = h.getRotationMotor(2);
-        m.setMotorEnabled(on);
+        if (on != givenOn) {
+            m.setMotorEnabled(on);
+            givenOn = on;
+        }
         if (on) {
             // Bullet's angle on the DOF runs against ours (see Bullet3Engine.setHingeLimit)
-            m.set(MotorParam.TargetVelocity, (float) -targetVelocity);
-            m.set(MotorParam.MaxMotorForce,
-                    (float) (maxTorque * INTERNAL_TORQUE_PER_NEWTON_METRE));
-            child.rigidBody().activate();
+            float v = (float) -targetVelocity;
+            if (Float.compare(v, givenVelocity) != 0) {
+                m.set(MotorParam.TargetVelocity, v);
+                givenVelocity = v;
+            }
+            float t = (float) (maxTorque * INTERNAL_TORQUE_PER_NEWTON_METRE);
+            if (Float.compare(t, givenTorque) != 0) {
+                m.set(MotorParam.MaxMotorForce, t);
+                givenTorque = t;
+            }
+            // the bodies of a joint never sleep (Bullet3Engine), so no activation is needed
         }
         return true;
     }

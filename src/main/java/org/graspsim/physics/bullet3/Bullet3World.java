@@ -46,6 +46,8 @@ final class Bullet3World extends PhysicsWorld {
     private final Vector3f scratch = new Vector3f();
     /** the last step's length, s */
     private double lastStep = 1;
+    /** the last step's contacts once read, null before */
+    private List<Contact> contactsCache;
 
     Bullet3World(PhysicsSpace space, Map<String, Bullet3Body> bodies,
             Map<String, Bullet3Joint> joints) {
@@ -63,6 +65,7 @@ final class Bullet3World extends PhysicsWorld {
 
     @Override
     protected void afterStep() {
+        contactsCache = null;
         for (Bullet3Body b : bbodies) {
             b.forcesCleared();
             b.stale();
@@ -79,8 +82,18 @@ final class Bullet3World extends PhysicsWorld {
 
     // ---- contacts ----------------------------------------------------------------------------
 
+    /** The last step's contacts, read once (every accessor is a JNI call). */
     @Override
     public List<Contact> contacts() {
+        List<Contact> c = contactsCache;
+        if (c == null) {
+            c = List.copyOf(readContacts());
+            contactsCache = c;
+        }
+        return c;
+    }
+
+    private List<Contact> readContacts() {
         List<Contact> out = new ArrayList<>();
         Vector3f a = new Vector3f();
         Vector3f b = new Vector3f();
@@ -256,6 +269,7 @@ final class Bullet3World extends PhysicsWorld {
         for (Bullet3Body b : bbodies) {
             b.stale();
         }
+        contactsCache = null;
         List<String> lost = new ArrayList<>();
         if (!state.manifolds().isEmpty()) {
             lost.add(state.manifolds().size() + " contact points: Bullet 3's contact cache"
