@@ -49,7 +49,7 @@ class GraspSlipTest {
     @Test
     void closedUnderPhysicsTheFourFingertipsTouchTheBlockWithin005mmAndTheCreepIsAlongGravity() {
         // 1/500 s, 80 iterations, arm still, a 1 s hold after settling
-        GraspSlip.Hold h = GraspSlip.run(WORLD, SimSettings.THESIS, 1.0, false);
+        GraspSlip.Hold h = GraspSlip.run(WORLD, SimSettings.THESIS, 1.0, false, null);
         assertEquals(0, h.initialOverlap(), 1e-12);
         assertEquals(Set.of("ff", "mf", "rf", "th"), h.gaps().keySet(), "" + h.gaps());
         h.gaps().forEach((finger, gap) -> assertTrue(Math.abs(gap) <= GraspSlip.TOUCH,
@@ -69,7 +69,7 @@ class GraspSlipTest {
 
     @Test
     void theHeldFlagFailsWhenTheFingersLetGoOfTheBlock() {
-        GraspSlip.Hold h = GraspSlip.run(WORLD, SimSettings.THESIS, 0.5, false, w -> {
+        GraspSlip.Hold h = GraspSlip.run(WORLD, SimSettings.THESIS, 0.5, false, null, w -> {
             SimulatedRobot hand = SimulatedRobot.attach(w, "hand");
             for (String f : List.of("FF", "MF", "RF")) {
                 hand.requireJoint(f + "J3").target().set(0);

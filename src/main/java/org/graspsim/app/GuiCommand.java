@@ -34,6 +34,9 @@ import picocli.CommandLine.Spec;
                 + " (use 'graspsim run WORLD.xml --duration S' instead), or when the"
                 + " simulation diverged."})
 final class GuiCommand implements Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Parameters(index = "0", paramLabel = "WORLD.xml", description = "the world file")
     private Path world;
 
@@ -70,7 +73,7 @@ final class GuiCommand implements Callable<Integer> {
         int[] wh = WindowSize.parse(size, spec.commandLine(), "--size");
         List<GuiCompanion> companions = companions();
         AssembledWorld w = WorldLoader.load(world);
-        SimulatedWorld sw = SimulatedWorld.of(w);
+        SimulatedWorld sw = SimulatedWorld.of(engine.apply(w));
         RunnerSettings settings = RunnerSettings.realTimeRunning();
         String name = world.getFileName() == null ? world.toString()
                 : world.getFileName().toString();

@@ -40,6 +40,9 @@ import picocli.CommandLine.Spec;
                 + " directory) unless --world gives it. Exit code 0 on success, 2 for bad input"
                 + " or no display."})
 final class ReplayCommand implements Callable<Integer> {
+    @picocli.CommandLine.Mixin
+    private EngineOption engine = new EngineOption();
+
     @Parameters(index = "0", paramLabel = "LOG.xml", description = "the simulation log")
     private Path log;
 
@@ -107,7 +110,7 @@ final class ReplayCommand implements Callable<Integer> {
         Robots.Setup setup = Robots.Setup.defaults().withRoot(root);
         SimulatedWorld sw = null;
         if (robot.equals("sim")) {
-            sw = SimulatedWorld.of(WorldLoader.load(worldFile(LogReader.read(log, s -> { }))));
+            sw = SimulatedWorld.of(engine.apply(WorldLoader.load(worldFile(LogReader.read(log, s -> { })))));
             setup = setup.withWorld(sw);
         }
         try (Robot r = Robots.open(robot, setup)) {

@@ -12,6 +12,7 @@ import java.util.List;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.sim.SimulatedRobot;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 
 /**
  * One arm swing of thesis 7.1.2: every joint at 0°; at 0.5 s the arm's S2 is commanded to −10°,
@@ -42,7 +43,7 @@ final class ArmSwing {
      * @return the world at time 0
      */
     private static SimulatedWorld withAcceleration(Path file, SimSettings settings,
-            double amax) {
+            double amax, PhysicsEngine engine) {
         if (!java.nio.file.Files.isRegularFile(file)) {
             throw new InputException(file + ": no such world file");
         }
@@ -70,8 +71,9 @@ final class ArmSwing {
                     + " acceleration of the kinematic motor '" + S2_MOTOR + "', which the world"
                     + " does not have");
         }
-        SimulatedWorld w = SimulatedWorld.of(new AssembledWorld(a.description(), a.bodies(),
-                a.joints(), devices));
+        AssembledWorld changed = new AssembledWorld(a.description(), a.bodies(), a.joints(),
+                devices);
+        SimulatedWorld w = SimulatedWorld.of(engine == null ? changed : changed.withEngine(engine));
         settings.apply(w);
         return w;
     }
@@ -118,25 +120,28 @@ final class ArmSwing {
      * @param world the world file (with an arm root "arm" that has S2 and a hand root "hand"
      *     that has FFJ3)
      * @param settings the steps per second and iterations
+     * @param engine the physics engine
      * @return the trace
      */
-    static Trace run(Path world, SimSettings settings) {
-        return run(world, settings, Double.NaN);
+    static Trace run(Path world, SimSettings settings, PhysicsEngine engine) {
+        return run(world, settings, Double.NaN, engine);
     }
 
     /**
      * Runs one swing in a fresh world with another maximum acceleration for S2.
      *
-     * @param world the world file (as for {@link #run(Path, SimSettings)})
+     * @param world the world file (as for {@link #run(Path, SimSettings, PhysicsEngine)})
      * @param settings the steps per second and iterations
      * @param s2Acceleration S2's maximum acceleration, deg/s²; NaN keeps the world's
+     * @param engine the physics engine, null for the world's own
      * @return the trace
      * @throws org.graspsim.core.InputException if the world has no kinematic motor
      *     {@link #S2_MOTOR} while an acceleration is given
      */
-    static Trace run(Path world, SimSettings settings, double s2Acceleration) {
-        SimulatedWorld w = Double.isNaN(s2Acceleration) ? settings.load(world)
-                : withAcceleration(world, settings, s2Acceleration);
+    static Trace run(Path world, SimSettings settings, double s2Acceleration,
+            PhysicsEngine engine) {
+        SimulatedWorld w = Double.isNaN(s2Acceleration) ? settings.load(world, engine)
+                : withAcceleration(world, settings, s2Acceleration, engine);
         SimulatedRobot arm = SimulatedRobot.attach(w, "arm");
         SimulatedRobot hand = SimulatedRobot.attach(w, "hand");
         Joint s2 = arm.requireJoint("S2");

@@ -90,7 +90,7 @@ public final class ArmSwingExperiment implements Experiment {
             for (SimSettings s : sims) {
                 Condition c = new Condition(s, amax, own);
                 // the world's own value is run as the world has it (no override)
-                ArmSwing.Trace t = ArmSwing.run(world, s, own ? Double.NaN : amax);
+                ArmSwing.Trace t = ArmSwing.run(world, s, own ? Double.NaN : amax, run.engine());
                 traces.put(c, t);
                 run.progress("%s: max FFJ3 error %.3f deg at %.3f s", c, t.maxError(),
                         t.maxErrorTime());

@@ -24,21 +24,49 @@ import org.graspsim.record.LogWriter;
 import org.graspsim.record.Recorder;
 import org.graspsim.sim.Simulator;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 
 /**
- * The speed and memory benchmark ({@code graspsim bench}): steps per second of a world at the
- * thesis's settings (1/500 s, 80 iterations) with free fingers and with contact, the share of
- * time spent outside JBullet's own stepping, the time to read and prepare a 100,000-triangle
- * mesh, and the memory a 10-minute recording at 500 Hz holds. Every figure is the median of
- * several runs after a warm-up.
+ * The speed and memory benchmark ({@code graspsim bench}): per physics engine, the real-time
+ * factor of the free world at its own settings, steps per second of a world at the thesis's
+ * settings (1/500 s, 80 iterations) with free fingers and with contact, and the share of time
+ * spent outside the engine's own stepping (measured through the seam: {@link
+ * org.graspsim.physics.PhysicsWorld#engineNanos}); once, the time to read and prepare a
+ * 100,000-triangle mesh, and the memory a 10-minute recording at 500 Hz holds. Every figure is
+ * the median of several runs after a warm-up; the engines run back to back in one JVM, so their
+ * ratios cancel most of the machine's noise.
  */
 public final class Benchmark {
-    /** One result. */
-    public record Metric(String name, double value, String unit, String note) {}
+    /**
+     * One result.
+     *
+     * @param name the metric
+     * @param engine the engine it was measured on, or null when it does not depend on one
+     * @param value the figure
+     * @param unit its unit
+     * @param note what was measured
+     */
+    public record Metric(String name, PhysicsEngine engine, double value, String unit,
+            String note) {}
 
-    /** Settings. */
+    /**
+     * Settings.
+     *
+     * @param freeWorld world with free fingers
+     * @param contactWorld world with contact
+     * @param runs runs per figure
+     * @param seconds simulated seconds per speed run
+     * @param recordingSeconds the recording's length, s
+     * @param scratch a scratch directory
+     * @param engines the engines to measure, in order
+     */
     public record Settings(Path freeWorld, Path contactWorld, int runs, double seconds,
-            double recordingSeconds, Path scratch) {}
+            double recordingSeconds, Path scratch, List<PhysicsEngine> engines) {
+        /** Copies the list. */
+        public Settings {
+            engines = List.copyOf(engines);
+        }
+    }
 
     private final Settings settings;
     private final java.io.PrintWriter progress;
@@ -61,44 +89,56 @@ public final class Benchmark {
      */
     public List<Metric> run() {
         List<Metric> out = new ArrayList<>();
-        Speed free = speed(settings.freeWorld(), true);
-        out.add(new Metric("steps_per_second_free", free.stepsPerSecond, "1/s",
-                settings.freeWorld() + (free.fingersMoved ? ", FFJ3-LFJ3 moving (30 + 30"
-                        + " sin(pi t) deg), " : ", no hand fingers to move, ")
-                        + free.contacts.hand() + " hand contact points, "
-                        + free.contacts.other() + " others"));
-        Speed contact = speed(settings.contactWorld(), false);
-        out.add(new Metric("steps_per_second_contact", contact.stepsPerSecond, "1/s",
-                settings.contactWorld() + ", " + contact.contacts.hand()
-                        + " hand contact points, " + contact.contacts.other() + " others"));
-        out.add(new Metric("overhead_fraction", contact.overhead, "1",
-                "time outside JBullet's stepSimulation, contact world"));
-        out.add(new Metric("bare_steps_per_second_contact", contact.bareStepsPerSecond, "1/s",
-                "the same compiled world stepped with bare stepSimulation calls"));
-        out.add(new Metric("mesh_100k_load_seconds", meshSeconds(), "s",
+        for (PhysicsEngine e : settings.engines()) {
+            progress.println("engine " + e + ":");
+            Speed own = speed(settings.freeWorld(), e, false, false);
+            out.add(new Metric("realtime_factor_own_settings", e, own.realTimeFactor, "x",
+                    settings.freeWorld() + " at its own timestep and iterations, overhead "
+                            + String.format(Locale.ROOT, "%.3f", own.overhead)));
+            Speed free = speed(settings.freeWorld(), e, true, true);
+            out.add(new Metric("steps_per_second_free", e, free.stepsPerSecond, "1/s",
+                    settings.freeWorld() + (free.fingersMoved ? ", FFJ3-LFJ3 moving (30 + 30"
+                            + " sin(pi t) deg), " : ", no hand fingers to move, ")
+                            + free.contacts.hand() + " hand contact points, "
+                            + free.contacts.other() + " others"));
+            Speed contact = speed(settings.contactWorld(), e, true, false);
+            out.add(new Metric("steps_per_second_contact", e, contact.stepsPerSecond, "1/s",
+                    settings.contactWorld() + ", " + contact.contacts.hand()
+                            + " hand contact points, " + contact.contacts.other() + " others"));
+            out.add(new Metric("overhead_fraction", e, contact.overhead, "1",
+                    "time outside the engine's own stepping, contact world"));
+            out.add(new Metric("bare_steps_per_second_contact", e, contact.bareStepsPerSecond,
+                    "1/s", "the same compiled world stepped by the engine alone"));
+        }
+        out.add(new Metric("mesh_100k_load_seconds", null, meshSeconds(), "s",
                 "read + mass properties + convexity + 64-point hull of a 100,000-triangle OFF"));
-        out.add(new Metric("recording_10min_memory_mb", recordingMemory(), "MB",
+        out.add(new Metric("recording_10min_memory_mb", null, recordingMemory(), "MB",
                 "heap growth while writing " + settings.recordingSeconds() + " s at 500 Hz"));
         return out;
     }
 
     private record Speed(double stepsPerSecond, double overhead, double bareStepsPerSecond,
-            ContactSplit contacts, boolean fingersMoved) {}
+            ContactSplit contacts, double realTimeFactor, boolean fingersMoved) {}
 
     /**
-     * Steps a world at the thesis's settings; with {@code moveFingers}, the fingers move as in
-     * the speed experiment's free half ({@link FingerMotion}).
+     * Steps a world at the thesis's settings (or its own); with {@code moveFingers}, the fingers
+     * move as in the speed experiment's free half ({@link FingerMotion}).
      */
-    private Speed speed(Path world, boolean moveFingers) {
-        int steps = (int) Math.round(settings.seconds() * 500);
+    private Speed speed(Path world, PhysicsEngine engine, boolean thesis, boolean moveFingers) {
         double[] sps = new double[settings.runs()];
         double[] overhead = new double[settings.runs()];
         double[] bare = new double[settings.runs()];
+        double timestep = 0;
         ContactSplit contacts = new ContactSplit(0, 0);
         boolean moved = false;
         for (int warm = -1; warm < settings.runs(); warm++) {
-            SimulatedWorld w = thesisSettings(SimulatedWorld.load(world));
+            SimulatedWorld w = SimulatedWorld.load(world, engine);
+            if (thesis) {
+                thesisSettings(w);
+            }
             Simulator sim = w.simulator();
+            timestep = sim.timestep();
+            int steps = (int) Math.round(settings.seconds() / timestep);
             java.util.Optional<org.graspsim.robot.sim.SimulatedRobot> hand = moveFingers
                     && FingerMotion.canMove(w) ? java.util.Optional.of(
                             org.graspsim.robot.sim.SimulatedRobot.attach(w, "hand"))
@@ -106,7 +146,7 @@ public final class Benchmark {
             moved = hand.isPresent();
             java.util.Optional<FingerMotion> fingers = hand.map(FingerMotion::new);
             sim.step(0.2); // settle into contact
-            long b0 = w.physics().bulletNanos();
+            long b0 = w.physics().engineNanos();
             long t0 = System.nanoTime();
             for (int i = 0; i < steps; i++) {
                 double t = sim.time();
@@ -114,23 +154,25 @@ public final class Benchmark {
                 sim.singleStep();
             }
             long total = System.nanoTime() - t0;
-            long bullet = w.physics().bulletNanos() - b0;
+            long bullet = w.physics().engineNanos() - b0;
             contacts = ContactSplit.of(w.physics(), "hand");
             hand.ifPresent(org.graspsim.robot.sim.SimulatedRobot::close);
             long t1 = System.nanoTime();
             for (int i = 0; i < steps; i++) {
-                w.physics().stepBare(sim.timestep());
+                w.physics().stepEngineOnly(sim.timestep());
             }
             long bareNanos = System.nanoTime() - t1;
             if (warm >= 0) {
                 sps[warm] = steps / (total / 1e9);
                 overhead[warm] = 1 - (double) bullet / total;
                 bare[warm] = steps / (bareNanos / 1e9);
-                progress.printf(Locale.ROOT, "  %s run %d: %.0f steps/s, overhead %.3f%n",
-                        world.getFileName(), warm + 1, sps[warm], overhead[warm]);
+                progress.printf(Locale.ROOT, "  %s%s run %d: %.0f steps/s, overhead %.3f%n",
+                        world.getFileName(), thesis ? "" : " (own settings)", warm + 1,
+                        sps[warm], overhead[warm]);
             }
         }
-        return new Speed(median(sps), median(overhead), median(bare), contacts, moved);
+        return new Speed(median(sps), median(overhead), median(bare), contacts,
+                median(sps) * timestep, moved);
     }
 
     private static SimulatedWorld thesisSettings(SimulatedWorld w) {

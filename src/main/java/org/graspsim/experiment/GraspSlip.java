@@ -13,6 +13,7 @@ import org.graspsim.physics.PhysicsBody;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.sim.SimulatedRobot;
 import org.graspsim.sim.devices.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 
 /**
  * One run of thesis 7.1.3 on {@code grasp-fig7.7.xml}, in four phases:
@@ -118,11 +119,13 @@ final class GraspSlip {
      * @param settings steps per second and iterations
      * @param seconds how long to hold after settling, s
      * @param armMoving whether S2 swings during the hold
+     * @param engine the physics engine, null for the world's own
      * @return the measured hold
      * @throws InputException if the world lacks the object, the palm or the arm
      */
-    static Hold run(Path world, SimSettings settings, double seconds, boolean armMoving) {
-        return run(world, settings, seconds, armMoving, w -> { });
+    static Hold run(Path world, SimSettings settings, double seconds, boolean armMoving,
+            PhysicsEngine engine) {
+        return run(world, settings, seconds, armMoving, engine, w -> { });
     }
 
     /**
@@ -133,13 +136,14 @@ final class GraspSlip {
      * @param settings steps per second and iterations
      * @param seconds how long to hold after settling, s
      * @param armMoving whether S2 swings during the hold
+     * @param engine the physics engine, null for the world's own
      * @param atSettling called once at the settling moment, before the hold
      * @return the measured hold
      * @throws InputException if the world lacks the object, the palm or the arm
      */
     static Hold run(Path world, SimSettings settings, double seconds, boolean armMoving,
-            java.util.function.Consumer<SimulatedWorld> atSettling) {
-        SimulatedWorld w = settings.load(world);
+            PhysicsEngine engine, java.util.function.Consumer<SimulatedWorld> atSettling) {
+        SimulatedWorld w = settings.load(world, engine);
         PhysicsBody object = body(w, OBJECT, world);
         PhysicsBody palm = body(w, PALM, world);
         if (!hasArm(w)) {

@@ -90,7 +90,7 @@ public final class GraspSlipExperiment implements Experiment {
         for (SimSettings s : settings) {
             double[] line = {s.stepsPerSecond(), s.iterations(), 0, 0, 0, 0, 0, 0, 0, 0};
             for (boolean moving : List.of(false, true)) {
-                GraspSlip.Hold h = GraspSlip.run(world, s, seconds, moving);
+                GraspSlip.Hold h = GraspSlip.run(world, s, seconds, moving, run.engine());
                 holds.put(key(s, moving), h);
                 run.progress("%s, arm %s: creep %.4f cm, start-up jolt %.4f cm, initial"
                         + " overlap %.4f mm, settled at %.2f s%s, %s", s,

@@ -180,8 +180,7 @@ public final class MuscleActuator implements Actuator {
                 extensor.pressure() - ATMOSPHERE) - settings.damping() * omega;
         joint.applyTorque(DynamicMotorModel.toInternalTorque(torque));
         if (settings.friction() > 0) {
-            joint.driveVelocity(0, new DynamicMotorModel(settings.friction(),
-                    Double.POSITIVE_INFINITY, 0).impulsePerIteration(dt, iterations));
+            joint.driveVelocity(0, settings.friction(), dt);
         }
     }
 
