@@ -29,6 +29,7 @@ import org.graspsim.core.math.Mat3;
 import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
+import org.graspsim.physics.jbullet.AllocationFreeHinge;
 import org.graspsim.world.AssembledWorld;
 import org.graspsim.world.BodyPlan;
 import org.graspsim.world.GeometrySpec;
@@ -321,7 +322,7 @@ public final class PhysicsBuilder {
                 // JBullet's hinge angle is minus B's turn about A's frame z: flip z so that it
                 // reads our right-handed angle about the axis.
                 Pose flip = new Pose(Vec3.ZERO, Quat.fromAxisAngle(Vec3.X, Math.PI));
-                HingeConstraint h = new HingeConstraint(a, b, Converter.toBullet(inA.times(flip)),
+                HingeConstraint h = new AllocationFreeHinge(a, b, Converter.toBullet(inA.times(flip)),
                         Converter.toBullet(inB.times(flip)));
                 plan.limit().ifPresent(l -> setHingeLimit(h, Math.toRadians(l.lower()),
                         Math.toRadians(l.upper())));
