@@ -256,6 +256,49 @@ public final class PhysicsWorld {
     }
 
     /**
+     * The contact points of the last step that touch one body (as body A or B), in the order
+     * of {@link #contacts()}. Cheaper than filtering that list: only this body's manifolds
+     * are turned into records (the tactile sensors read this after every step).
+     *
+     * @param body the body's full name
+     * @return its contact points; empty for an unknown body
+     */
+    public List<Contact> contactsOf(String body) {
+        PhysicsBody target = bodies.get(body);
+        if (target == null) {
+            return List.of();
+        }
+        Object rb = target.rigidBody();
+        List<Contact> out = null;
+        int count = dispatcher.getNumManifolds();
+        for (int i = 0; i < count; i++) {
+            PersistentManifold m = dispatcher.getManifoldByIndexInternal(i);
+            if (m.getNumContacts() == 0 || (m.getBody0() != rb && m.getBody1() != rb)) {
+                continue;
+            }
+            PhysicsBody ba = owner(m.getBody0());
+            PhysicsBody bb = owner(m.getBody1());
+            if (ba == null || bb == null) {
+                continue;
+            }
+            if (out == null) {
+                out = new ArrayList<>();
+            }
+            Vector3f a = new Vector3f();
+            Vector3f b = new Vector3f();
+            for (int k = 0; k < m.getNumContacts(); k++) {
+                ManifoldPoint p = m.getContactPoint(k);
+                p.getPositionWorldOnA(a);
+                p.getPositionWorldOnB(b);
+                out.add(new Contact(ba.name(), bb.name(), Converter.toVec3(a),
+                        Converter.toVec3(b), Converter.toVec3(p.normalWorldOnB),
+                        p.getDistance(), p.appliedImpulse));
+            }
+        }
+        return out == null ? List.of() : out;
+    }
+
+    /**
      * The bodies a body touches in the last step: those sharing a contact point with it whose
      * surfaces are at most {@code maxDistance} apart.
      *

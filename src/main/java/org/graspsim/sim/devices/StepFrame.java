@@ -1,6 +1,5 @@
 package org.graspsim.sim.devices;
 
-import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -9,7 +8,7 @@ import org.graspsim.physics.PhysicsWorld;
 
 /**
  * What the sensors of one step see: the step length and the contacts of the last physics step,
- * grouped by body (built once per step, only when a tactile sensor needs it).
+ * by body (each body's built once per step, only when a tactile sensor asks for it).
  */
 public final class StepFrame {
     private final double dt;
@@ -39,11 +38,7 @@ public final class StepFrame {
     public List<Contact> contactsOf(String body) {
         if (byBody == null) {
             byBody = new HashMap<>();
-            for (Contact c : physics.contacts()) {
-                byBody.computeIfAbsent(c.bodyA(), k -> new ArrayList<>()).add(c);
-                byBody.computeIfAbsent(c.bodyB(), k -> new ArrayList<>()).add(c);
-            }
         }
-        return byBody.getOrDefault(body, List.of());
+        return byBody.computeIfAbsent(body, physics::contactsOf);
     }
 }
