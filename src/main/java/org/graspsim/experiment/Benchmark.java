@@ -61,16 +61,24 @@ public final class Benchmark {
      */
     public List<Metric> run() {
         List<Metric> out = new ArrayList<>();
-        Speed free = speed(settings.freeWorld());
+        Speed free = speed(settings.freeWorld(), true);
         out.add(new Metric("steps_per_second_free", free.stepsPerSecond, "1/s",
                 settings.freeWorld().toString()));
-        Speed contact = speed(settings.contactWorld());
+        Speed contact = speed(settings.contactWorld(), true);
         out.add(new Metric("steps_per_second_contact", contact.stepsPerSecond, "1/s",
                 settings.contactWorld() + ", " + contact.contacts + " contact points"));
         out.add(new Metric("overhead_fraction", contact.overhead, "1",
                 "time outside JBullet's stepSimulation, contact world"));
         out.add(new Metric("bare_steps_per_second_contact", contact.bareStepsPerSecond, "1/s",
                 "the same compiled world stepped with bare stepSimulation calls"));
+        // the free world as its own file sets it (the default world: 1/500 s, 200 iterations)
+        Speed own = speed(settings.freeWorld(), false);
+        out.add(new Metric("steps_per_second_free_own", own.stepsPerSecond, "1/s",
+                settings.freeWorld() + " at its own timestep and iterations"));
+        out.add(new Metric("real_time_factor_free_own", own.stepsPerSecond * own.timestep, "1",
+                "simulated seconds per wall second, same run"));
+        out.add(new Metric("overhead_fraction_free_own", own.overhead, "1",
+                "time outside JBullet's stepSimulation, same run"));
         out.add(new Metric("mesh_100k_load_seconds", meshSeconds(), "s",
                 "read + mass properties + convexity + 64-point hull of a 100,000-triangle OFF"));
         out.add(new Metric("recording_10min_memory_mb", recordingMemory(), "MB",
@@ -78,18 +86,27 @@ public final class Benchmark {
         return out;
     }
 
+    /** One world's speed; {@code timestep} in s. */
     private record Speed(double stepsPerSecond, double overhead, double bareStepsPerSecond,
-            int contacts) {}
+            int contacts, double timestep) {}
 
-    private Speed speed(Path world) {
-        int steps = (int) Math.round(settings.seconds() * 500);
+    /**
+     * Measures a world's speed: steps per second and the share of time outside JBullet.
+     *
+     * @param thesis at the thesis's settings (1/500 s, 80 iterations), else at the world's
+     */
+    private Speed speed(Path world, boolean thesis) {
+        double timestep = 0;
         double[] sps = new double[settings.runs()];
         double[] overhead = new double[settings.runs()];
         double[] bare = new double[settings.runs()];
         int contacts = 0;
         for (int warm = -1; warm < settings.runs(); warm++) {
-            SimulatedWorld w = thesisSettings(SimulatedWorld.load(world));
+            SimulatedWorld loaded = SimulatedWorld.load(world);
+            SimulatedWorld w = thesis ? thesisSettings(loaded) : loaded;
             Simulator sim = w.simulator();
+            timestep = sim.timestep();
+            int steps = (int) Math.round(settings.seconds() / timestep);
             sim.step(0.2); // settle into contact
             long b0 = w.physics().bulletNanos();
             long t0 = System.nanoTime();
@@ -112,7 +129,7 @@ public final class Benchmark {
                         world.getFileName(), warm + 1, sps[warm], overhead[warm]);
             }
         }
-        return new Speed(median(sps), median(overhead), median(bare), contacts);
+        return new Speed(median(sps), median(overhead), median(bare), contacts, timestep);
     }
 
     private static SimulatedWorld thesisSettings(SimulatedWorld w) {
