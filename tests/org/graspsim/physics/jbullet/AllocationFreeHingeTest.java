@@ -86,6 +86,13 @@ class AllocationFreeHingeTest {
             return bob.getAngularVelocity(new Vector3f()).z;
         }
 
+        /** How far the bob's z axis (the hinge axis in it) is tilted off world z, rad. */
+        double tilt() {
+            Transform t = bob.getWorldTransform(new Transform());
+            // from the sine (the cosine near 1 would resolve only ~3e-4 rad in float)
+            return Math.asin(Math.min(1, Math.hypot(t.basis.m02, t.basis.m12)));
+        }
+
         /** Steps n times and records the angle after each step. */
         double[] run(int n) {
             double[] out = new double[n];
@@ -220,5 +227,33 @@ class AllocationFreeHingeTest {
         // the pivot stays put: the bob's centre of mass on its 5 cm circle
         Vector3f c = ours.bob.getCenterOfMassPosition(new Vector3f());
         assertEquals(D, Math.hypot(c.x, c.y), 0.01, "pivot distance, cm");
+    }
+
+    @Test
+    void axisHoldsAgainstATiltingLoadLikeJBulletsHinge() {
+        // gravity along y and along the hinge axis z: the z part pulls the bob out of the hinge
+        // plane, a torque of m·g·d about x that only the alignment rows resist
+        Vector3f g = new Vector3f(0, -G, G);
+        Pendulum ours = new Pendulum(true, Math.toRadians(20), g);
+        Pendulum theirs = new Pendulum(false, Math.toRadians(20), g);
+        double worstTilt = 0;
+        double worstTheirs = 0;
+        double tiltDifference = 0;
+        for (int i = 0; i < 1000; i++) {
+            ours.run(1);
+            theirs.run(1);
+            worstTilt = Math.max(worstTilt, ours.tilt());
+            worstTheirs = Math.max(worstTheirs, theirs.tilt());
+            tiltDifference = Math.max(tiltDifference, Math.abs(ours.tilt() - theirs.tilt()));
+        }
+        // both hold the axis to a residual under 1e-3 rad (0.06°) that the rounding of the
+        // stiff alignment rows sets; they agree to that residual
+        assertTrue(worstTilt < 1e-3, "the axis holds: " + worstTilt + " rad");
+        assertTrue(worstTheirs < 1e-3, "JBullet's axis holds: " + worstTheirs + " rad");
+        assertTrue(tiltDifference < 1e-3, "tilt as JBullet's hinge, max diff "
+                + tiltDifference + " rad");
+        assertEquals(theirs.angle(), ours.angle(), 1e-3, "swing as JBullet's hinge");
+        Vector3f c = ours.bob.getCenterOfMassPosition(new Vector3f());
+        assertEquals(D, Math.sqrt(c.x * c.x + c.y * c.y + c.z * c.z), 0.01, "pivot distance");
     }
 }

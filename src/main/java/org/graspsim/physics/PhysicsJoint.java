@@ -23,8 +23,6 @@ public final class PhysicsJoint {
     private final Pose frameInChild;
     private final TypedConstraint constraint;
     private final boolean kinematic;
-    /** reads the hinge angle from the bodies' transforms without allocating */
-    private final org.graspsim.physics.jbullet.HingeAngle hingeAngle;
     /** unwrapped hinge angle in radians, or slider position in cm, as of the last update */
     private double value;
     /** commanded position of a kinematic joint: rad for hinges, cm for sliders */
@@ -46,9 +44,6 @@ public final class PhysicsJoint {
         this.frameInParent = frameInParent;
         this.frameInChild = frameInChild;
         this.constraint = constraint;
-        this.hingeAngle = new org.graspsim.physics.jbullet.HingeAngle(
-                frameInParent.transformVector(Vec3.X), frameInParent.transformVector(Vec3.Y),
-                frameInChild.transformVector(Vec3.X));
         this.value = plan.type() == JointType.HINGE ? rawAngle() : position();
         if (plan.type() == JointType.HINGE && plan.limit().isPresent()) {
             lowerLimit = Math.toRadians(plan.limit().get().lower());
@@ -306,7 +301,12 @@ public final class PhysicsJoint {
 
     /** The hinge angle in (-pi, pi] by atan2 in the parent's joint frame. */
     private double rawAngle() {
-        return hingeAngle.of(parent.rigidBody(), child.rigidBody());
+        Pose a = parentFrame();
+        Pose b = childFrame();
+        Vec3 xa = a.transformVector(Vec3.X);
+        Vec3 ya = a.transformVector(Vec3.Y);
+        Vec3 xb = b.transformVector(Vec3.X);
+        return Math.atan2(xb.dot(ya), xb.dot(xa));
     }
 
     TypedConstraint constraint() {
