@@ -117,6 +117,7 @@ public final class Benchmark {
         return out;
     }
 
+    /** One world's speed; {@code timestep} in s. */
     private record Speed(double stepsPerSecond, double overhead, double bareStepsPerSecond,
             ContactSplit contacts, double realTimeFactor, boolean fingersMoved) {}
 

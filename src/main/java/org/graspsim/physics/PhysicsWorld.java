@@ -292,6 +292,24 @@ public abstract class PhysicsWorld {
     public abstract List<Contact> contacts();
 
     /**
+     * The contact points of the last step that touch one body (as body A or B), in the order
+     * of {@link #contacts()}. An engine may override it to turn only this body's manifolds
+     * into records (the tactile sensors read this after every step).
+     *
+     * @param body the body's full name
+     * @return its contact points; empty for an unknown body
+     */
+    public List<Contact> contactsOf(String body) {
+        List<Contact> out = new ArrayList<>();
+        for (Contact c : contacts()) {
+            if (c.bodyA().equals(body) || c.bodyB().equals(body)) {
+                out.add(c);
+            }
+        }
+        return out;
+    }
+
+    /**
      * The bodies a body touches in the last step: those sharing a contact point with it whose
      * surfaces are at most {@code maxDistance} apart.
      *

@@ -190,7 +190,7 @@ public final class JBulletEngine {
                 // JBullet's hinge angle is minus B's turn about A's frame z: flip z so that it
                 // reads our right-handed angle about the axis.
                 Pose flip = new Pose(Vec3.ZERO, Quat.fromAxisAngle(Vec3.X, Math.PI));
-                HingeConstraint h = new HingeConstraint(a, b, Converter.toBullet(inA.times(flip)),
+                HingeConstraint h = new AllocationFreeHinge(a, b, Converter.toBullet(inA.times(flip)),
                         Converter.toBullet(inB.times(flip)));
                 plan.limit().ifPresent(l -> setHingeLimit(h, Math.toRadians(l.lower()),
                         Math.toRadians(l.upper())));

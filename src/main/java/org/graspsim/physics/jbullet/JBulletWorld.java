@@ -108,6 +108,44 @@ final class JBulletWorld extends PhysicsWorld {
         return out;
     }
 
+    /** Only this body's manifolds become records: cheaper than filtering {@link #contacts()}. */
+    @Override
+    public List<Contact> contactsOf(String body) {
+        JBulletBody target = jbodies.stream().filter(x -> x.name().equals(body)).findFirst()
+                .orElse(null);
+        if (target == null) {
+            return List.of();
+        }
+        Object rb = target.rigidBody();
+        List<Contact> out = null;
+        int count = dispatcher.getNumManifolds();
+        for (int i = 0; i < count; i++) {
+            PersistentManifold m = dispatcher.getManifoldByIndexInternal(i);
+            if (m.getNumContacts() == 0 || (m.getBody0() != rb && m.getBody1() != rb)) {
+                continue;
+            }
+            PhysicsBody ba = ownerOf(m.getBody0());
+            PhysicsBody bb = ownerOf(m.getBody1());
+            if (ba == null || bb == null) {
+                continue;
+            }
+            if (out == null) {
+                out = new ArrayList<>();
+            }
+            Vector3f a = new Vector3f();
+            Vector3f b = new Vector3f();
+            for (int k = 0; k < m.getNumContacts(); k++) {
+                ManifoldPoint p = m.getContactPoint(k);
+                p.getPositionWorldOnA(a);
+                p.getPositionWorldOnB(b);
+                out.add(new Contact(ba.name(), bb.name(), Converter.toVec3(a),
+                        Converter.toVec3(b), Converter.toVec3(p.normalWorldOnB),
+                        p.getDistance(), p.appliedImpulse));
+            }
+        }
+        return out == null ? List.of() : out;
+    }
+
     @Override
     public int contactCount() {
         int total = 0;
