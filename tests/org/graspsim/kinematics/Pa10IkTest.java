@@ -97,19 +97,17 @@ class Pa10IkTest {
 
     @Test
     void outsideTheJointLimitsIsRefused() {
-        // E1 at -107 (its lower limit) reached through S2 -40: the elbow bent further back than
-        // the range allows has no solution within the limits
-        Map<String, Double> q = KinematicTreeTest.config(new double[] {0, 60, -150, 0, 0, 0});
-        Pose target = TREE.pose("hand/palm", q);
-        IkResult r = IK.solve(target, Map.of());
-        if (r.reachable()) {
-            // another branch may reach it; then it must be within the limits
-            assertTrue(r.best().joints().get("arm/E1") >= -107);
-        } else {
-            assertTrue(r.reason().contains("joint limits"), r.reason());
-        }
-        Pose under = new Pose(new Vec3(0, -60, 10), Quat.IDENTITY);
-        assertFalse(IK.solve(under, Map.of()).reachable());
+        // S2 at 130 deg (its range is -64..124): the arm tipped forward below
+        // the shoulder; no other branch reaches it within table 3.1
+        Map<String, Double> q = KinematicTreeTest.config(new double[] {0, 130, 0, 0, 0, 0});
+        IkResult r = IK.solve(TREE.pose("hand/palm", q), Map.of());
+        assertFalse(r.reachable());
+        assertTrue(r.reason().contains("arm/S2 would be 130.0 deg, range -64.00..124.0"),
+                r.reason());
+        // the nearest reachable pose is within the limits and closer than the 6 deg S2 misses
+        assertTrue(r.nearest().joints().get("arm/S2") <= 124 + 1e-9);
+        assertTrue(r.nearest().positionErrorMm() < 1000 * Math.toRadians(6) * 1.1,
+                r.describeMiss());
     }
 
     static Map<String, Double> randomConfiguration(Random rnd) {

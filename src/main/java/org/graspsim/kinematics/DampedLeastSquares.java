@@ -24,6 +24,8 @@ public final class DampedLeastSquares {
     public static final double ROTATION_WEIGHT = 10;
     /** damping λ, cm */
     private static final double DAMPING = 0.05;
+    /** the largest weighted error one iteration aims to remove, cm */
+    private static final double MAX_STEP = 3;
     /** gain of the null-space pull towards the preferred configuration, per iteration */
     private static final double NULL_GAIN = 0.1;
 
@@ -63,6 +65,12 @@ public final class DampedLeastSquares {
             double[] e = error(target, cur);
             if (norm(e) < tolerance) {
                 break;
+            }
+            double en = norm(e);
+            if (en > MAX_STEP) { // clamped error (Buss 2004, sec. 7): small steps stay linear
+                for (int r = 0; r < 6; r++) {
+                    e[r] *= MAX_STEP / en;
+                }
             }
             double[][] jac = jacobian(q, cur.position());
             double[][] a = new double[6][6];

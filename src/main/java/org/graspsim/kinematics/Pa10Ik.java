@@ -152,6 +152,14 @@ public final class Pa10Ik {
         List<IkSolution> found = new ArrayList<>();
         List<double[]> outside = new ArrayList<>();
         for (double[] th : thetas) {
+            if (Double.isNaN(th[0])) { // a guess on the boundary of the reach
+                double[] q = new double[6];
+                for (int i = 0; i < 6; i++) {
+                    q[i] = Math.IEEEremainder(Math.toDegrees(sign[i] * th[i + 1]), 360);
+                }
+                outside.add(q);
+                continue;
+            }
             for (double[] q : copiesWithinLimits(th, outside)) {
                 accept(q, target, cur, found);
             }
@@ -175,14 +183,25 @@ public final class Pa10Ik {
                     {Math.atan2(w.x(), w.z()) + Math.PI, -rh}};
         double reach = Math.hypot(rh, w.y());
         double d = (rh * rh + w.y() * w.y() - l1 * l1 - l2 * l2) / (2 * l1 * l2);
+        String why = "";
         if (d > 1 + 1e-12) {
-            return String.format(Locale.ROOT, "the wrist centre is %.2f cm beyond the arm's reach"
+            why = String.format(Locale.ROOT, "the wrist centre is %.2f cm beyond the arm's reach"
                     + " (%.2f cm from the shoulder, at most %.1f)", reach - (l1 + l2), reach,
                     l1 + l2);
-        }
-        if (d < -1 - 1e-12) {
-            return String.format(Locale.ROOT, "the wrist centre is %.2f cm too close to the"
+        } else if (d < -1 - 1e-12) {
+            why = String.format(Locale.ROOT, "the wrist centre is %.2f cm too close to the"
                     + " shoulder (at least %.1f cm)", Math.abs(l1 - l2) - reach, Math.abs(l1 - l2));
+        }
+        if (!why.isEmpty()) {
+            // the closest wrist centre on the reach's boundary seeds the nearest reachable pose
+            if (reach > 1e-9) {
+                double edge = d > 1 ? l1 + l2 - 1e-6 : Math.abs(l1 - l2) + 1e-6;
+                List<double[]> guesses = new ArrayList<>();
+                branches(w.times(edge / reach), rc, curTheta, guesses);
+                guesses.forEach(g -> out.add(new double[] {Double.NaN, g[0], g[1], g[2], g[3],
+                    g[4], g[5]}));
+            }
+            return why;
         }
         double c3 = Math.max(-1, Math.min(1, d));
         for (double[] s : shoulder) {
