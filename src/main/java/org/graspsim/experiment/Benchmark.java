@@ -75,6 +75,8 @@ public final class Benchmark {
                 "read + mass properties + convexity + 64-point hull of a 100,000-triangle OFF"));
         out.add(new Metric("recording_10min_memory_mb", recordingMemory(), "MB",
                 "heap growth while writing " + settings.recordingSeconds() + " s at 500 Hz"));
+        out.add(new Metric("ik_solve_ms", ikSolveMs(), "ms",
+                "closed-form PA10 IK of hand/palm, all branches checked by FK, free world"));
         return out;
     }
 
@@ -176,6 +178,13 @@ public final class Benchmark {
             throw new UncheckedIOException(e);
         }
         return (peak - before) / 1e6;
+    }
+
+    private double ikSolveMs() {
+        var tree = new org.graspsim.kinematics.KinematicTree(
+                org.graspsim.world.WorldLoader.load(settings.freeWorld()));
+        return medianOf(() -> org.graspsim.kinematics.IkTiming.meanSolveMs(tree, "hand/palm",
+                1000));
     }
 
     private static long usedAfterGc(MemoryMXBean mem) {

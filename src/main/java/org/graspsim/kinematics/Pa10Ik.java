@@ -151,6 +151,7 @@ public final class Pa10Ik {
         String reason = branches(w, rc, curTheta, thetas);
         List<IkSolution> found = new ArrayList<>();
         List<double[]> outside = new ArrayList<>();
+        Map<String, Double> work = new HashMap<>(cur);
         for (double[] th : thetas) {
             if (Double.isNaN(th[0])) { // a guess on the boundary of the reach
                 double[] q = new double[6];
@@ -160,14 +161,22 @@ public final class Pa10Ik {
                 outside.add(q);
                 continue;
             }
-            for (double[] q : copiesWithinLimits(th, outside)) {
-                accept(q, target, cur, found);
+            List<double[]> copies = copiesWithinLimits(th, outside);
+            if (copies.isEmpty()) {
+                continue;
+            }
+            // the copies differ by whole turns, so one FK check serves them all
+            IkSolution check = measure(arm(copies.get(0)), target, work, 0);
+            if (check.positionErrorMm() < ACCEPT_CM * 10 && check.orientationErrorDeg() < 1e-3) {
+                for (double[] q : copies) {
+                    accept(q, check, cur, found);
+                }
             }
         }
         found.sort(java.util.Comparator.comparingDouble(IkSolution::distance));
         if (!found.isEmpty()) {
             IkSolution best = found.get(0);
-            return new IkResult(target, found, best, fk(best.joints(), cur), "");
+            return new IkResult(target, found, best, fk(best.joints(), work), "");
         }
         if (reason.isEmpty()) {
             reason = "every solution leaves the joint limits (" + limitsBroken(outside) + ")";
@@ -285,14 +294,20 @@ public final class Pa10Ik {
                 .orElse(true);
     }
 
-    private void accept(double[] q, Pose target, Map<String, Double> cur,
-            List<IkSolution> found) {
+    private Map<String, Double> arm(double[] q) {
         Map<String, Double> joints = new LinkedHashMap<>();
+        for (int i = 0; i < 6; i++) {
+            joints.put(arm.get(i).name(), q[i]);
+        }
+        return joints;
+    }
+
+    private void accept(double[] q, IkSolution check, Map<String, Double> cur,
+            List<IkSolution> found) {
+        Map<String, Double> joints = arm(q);
         double dist = 0;
         for (int i = 0; i < 6; i++) {
-            String n = arm.get(i).name();
-            joints.put(n, q[i]);
-            double d = q[i] - cur.get(n);
+            double d = q[i] - cur.get(arm.get(i).name());
             dist += d * d;
         }
         for (IkSolution s : found) {
@@ -300,10 +315,8 @@ public final class Pa10Ik {
                 return;
             }
         }
-        IkSolution s = measure(joints, target, cur, Math.sqrt(dist));
-        if (s.positionErrorMm() < ACCEPT_CM * 10 && s.orientationErrorDeg() < 1e-3) {
-            found.add(s);
-        }
+        found.add(new IkSolution(joints, check.positionErrorMm(), check.orientationErrorDeg(),
+                Math.sqrt(dist)));
     }
 
     private static boolean same(Map<String, Double> a, Map<String, Double> b) {
@@ -323,10 +336,10 @@ public final class Pa10Ik {
         return new IkSolution(joints, mm, deg, dist);
     }
 
-    private Pose fk(Map<String, Double> joints, Map<String, Double> cur) {
-        Map<String, Double> all = new HashMap<>(cur);
-        all.putAll(joints);
-        return tree.pose(body, all);
+    /** FK with the arm at {@code joints}; {@code base} (the other joints) is written to. */
+    private Pose fk(Map<String, Double> joints, Map<String, Double> base) {
+        base.putAll(joints);
+        return tree.pose(body, base);
     }
 
     /** The nearest pose within the limits, by damped least squares from the best guesses. */
@@ -353,7 +366,7 @@ public final class Pa10Ik {
                 double d = q.get(j.name()) - cur.get(j.name());
                 dist += d * d;
             }
-            IkSolution sol = measure(joints, target, cur, Math.sqrt(dist));
+            IkSolution sol = measure(joints, target, new HashMap<>(cur), Math.sqrt(dist));
             double err = sol.positionErrorMm() / 10
                     + Math.toRadians(sol.orientationErrorDeg()) * DampedLeastSquares.ROTATION_WEIGHT;
             if (err < bestErr) {
@@ -361,7 +374,8 @@ public final class Pa10Ik {
                 best = sol;
             }
         }
-        return new IkResult(target, List.of(), best, fk(best.joints(), cur), reason);
+        return new IkResult(target, List.of(), best, fk(best.joints(), new HashMap<>(cur)),
+                reason);
     }
 
     private String limitsBroken(List<double[]> outside) {
