@@ -5,7 +5,7 @@ import java.util.Objects;
 import org.graspsim.core.SourceLocation;
 
 /** One phase of a {@link Scenario}. */
-public sealed interface Phase permits Phase.Move, Phase.Wait, Phase.Mark {
+public sealed interface Phase permits Phase.Move, Phase.Wait, Phase.Mark, Phase.CartesianMove {
     /**
      * Where the phase is written.
      *
@@ -79,6 +79,53 @@ public sealed interface Phase permits Phase.Move, Phase.Wait, Phase.Mark {
         @Override
         public double duration(boolean quick) {
             return 0;
+        }
+    }
+
+    /**
+     * A straight-line motion of a body carried by the arm ({@code <moveTo>}, {@code <moveBy>}):
+     * its position moves on a line and its orientation about one axis, along a trapezoidal
+     * profile; the arm's joint targets come from inverse kinematics at every step.
+     *
+     * @param body the body to move, e.g. {@code hand/palm}
+     * @param relative false for moveTo (position and rotation are the goal), true for moveBy
+     *     (they are an offset and a turn from the phase's start)
+     * @param position moveTo: the goal position; moveBy: the offset (cm, in {@code frame}); empty
+     *     keeps the position
+     * @param rotation moveTo: the goal orientation; moveBy: a turn about axes through the body's
+     *     origin (in {@code frame}); empty keeps the orientation
+     * @param frame the body whose frame the values are given in (its pose at the phase's start),
+     *     empty for the world
+     * @param seconds the duration, s
+     * @param quickSeconds the duration under {@code --quick}, s
+     * @param where the element
+     */
+    record CartesianMove(String body, boolean relative, java.util.Optional<
+            org.graspsim.core.math.Vec3> position,
+            java.util.Optional<org.graspsim.core.math.Quat> rotation,
+            java.util.Optional<String> frame, double seconds, double quickSeconds,
+            SourceLocation where) implements Phase {
+        /** Checks the components. */
+        public CartesianMove {
+            Objects.requireNonNull(body, "body");
+            Objects.requireNonNull(position, "position");
+            Objects.requireNonNull(rotation, "rotation");
+            Objects.requireNonNull(frame, "frame");
+            Objects.requireNonNull(where, "where");
+        }
+
+        @Override
+        public double duration(boolean quick) {
+            return quick ? quickSeconds : seconds;
+        }
+
+        /**
+         * The element's name.
+         *
+         * @return "moveTo" or "moveBy"
+         */
+        public String tag() {
+            return relative ? "moveBy" : "moveTo";
         }
     }
 }

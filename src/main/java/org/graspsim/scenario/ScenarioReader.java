@@ -11,6 +11,8 @@ import java.util.Set;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.Problem;
 import org.graspsim.core.SourceLocation;
+import org.graspsim.core.math.Quat;
+import org.graspsim.core.math.Vec3;
 
 /**
  * Reads a scenario file ({@code docs/scenario-format.md}). Every problem of the file is
@@ -25,6 +27,10 @@ public final class ScenarioReader {
             Map.entry("settings", Set.of("timestep", "iterations")),
             Map.entry("move", Set.of("duration", "quick")),
             Map.entry("target", Set.of("joint", "angle")),
+            Map.entry("moveTo", Set.of("body", "duration", "quick", "position", "rotation",
+                    "frame")),
+            Map.entry("moveBy", Set.of("body", "duration", "quick", "position", "rotation",
+                    "frame")),
             Map.entry("wait", Set.of("duration", "quick")),
             Map.entry("mark", Set.of("name")),
             Map.entry("expect", Set.of()),
@@ -33,7 +39,8 @@ public final class ScenarioReader {
             Map.entry("turned", Set.of("body", "relativeTo", "since", "min")),
             Map.entry("restsOn", Set.of("body", "on", "maxSpeed")),
             Map.entry("passedThrough", Set.of("body", "plate", "axis", "halfWidth")));
-    private static final List<String> PHASES = List.of("move", "wait", "mark");
+    private static final List<String> PHASES = List.of("move", "moveTo", "moveBy", "wait",
+            "mark");
     private static final List<String> CHECKS = List.of("lifted", "held", "turned", "restsOn",
             "passedThrough");
 
@@ -80,7 +87,7 @@ public final class ScenarioReader {
                             .filter(v -> positive(c, "timestep", v, "s"));
                     iterations = c.attribute("iterations").flatMap(v -> count(c, v));
                 }
-                case "move", "wait", "mark" -> {
+                case "move", "moveTo", "moveBy", "wait", "mark" -> {
                     if (seenExpect) {
                         problem(c.where(), "<" + c.name() + "> after <expect>: the phases come"
                                 + " before the criteria");
@@ -107,7 +114,8 @@ public final class ScenarioReader {
                     + " <robot root=\"arm\"/> for the arm's joints)");
         }
         if (phases.isEmpty()) {
-            problem(root.where(), "<scenario> has no phase: add <move>, <wait> or <mark>");
+            problem(root.where(), "<scenario> has no phase: add <move>, <moveTo>, <moveBy>,"
+                    + " <wait> or <mark>");
         }
         if (!problems.isEmpty()) {
             throw new InputFileException(problems);
@@ -149,6 +157,9 @@ public final class ScenarioReader {
                 }
                 return d.map(v -> new Phase.Move(targets, v, quick, c.where()));
             }
+            case "moveTo", "moveBy" -> {
+                return cartesian(c);
+            }
             case "wait" -> {
                 Optional<Double> d = duration(c, "duration");
                 double quick = duration(c, "quick").orElse(d.orElse(0.0));
@@ -164,6 +175,59 @@ public final class ScenarioReader {
                 return name.map(n -> new Phase.Mark(n, c.where()));
             }
         }
+    }
+
+    /** {@code <moveTo>} / {@code <moveBy>}: body, duration, position "x y z", rotation "ax ay az deg". */
+    private Optional<Phase> cartesian(XmlNode c) {
+        noChildren(c);
+        boolean relative = c.name().equals("moveBy");
+        Optional<String> body = required(c, "body");
+        Optional<Double> d = duration(c, "duration");
+        double quick = duration(c, "quick").orElse(d.orElse(0.0));
+        int before = problems.size();
+        Optional<Vec3> position = c.attribute("position").flatMap(v -> numbers(c, "position",
+                v, 3, "x y z in cm")).map(n -> new Vec3(n[0], n[1], n[2]));
+        Optional<Quat> rotation = c.attribute("rotation").flatMap(v -> numbers(c, "rotation",
+                v, 4, "an axis and an angle \"ax ay az degrees\"")).flatMap(n -> {
+                    if (Math.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) < 1e-9) {
+                        problem(c.where(), "<" + c.name() + "> rotation=\"" + c.attribute(
+                                "rotation").get() + "\": the axis is zero");
+                        return Optional.empty();
+                    }
+                    return Optional.of(Quat.fromAxisAngleDegrees(new Vec3(n[0], n[1], n[2]),
+                            n[3]));
+                });
+        if (c.attribute("position").isEmpty() && c.attribute("rotation").isEmpty()) {
+            problem(c.where(), "<" + c.name() + "> needs position=\"x y z\" (cm) or rotation=\"ax"
+                    + " ay az degrees\", or both");
+        }
+        Optional<String> frame = c.attribute("frame").map(String::trim).filter(f -> !f.isEmpty());
+        if (body.isEmpty() || d.isEmpty() || problems.size() > before) {
+            return Optional.empty();
+        }
+        return Optional.of(new Phase.CartesianMove(body.get(), relative, position, rotation,
+                frame, d.get(), quick, c.where()));
+    }
+
+    private Optional<double[]> numbers(XmlNode e, String attribute, String v, int count,
+            String what) {
+        String[] parts = v.trim().split("[\\s,]+");
+        double[] out = new double[count];
+        boolean ok = parts.length == count;
+        for (int i = 0; ok && i < count; i++) {
+            try {
+                out[i] = Double.parseDouble(parts[i]);
+                ok = Double.isFinite(out[i]);
+            } catch (NumberFormatException x) {
+                ok = false;
+            }
+        }
+        if (!ok) {
+            problem(e.where(), "<" + e.name() + "> " + attribute + "=\"" + v + "\": expected "
+                    + count + " finite numbers, " + what);
+            return Optional.empty();
+        }
+        return Optional.of(out);
     }
 
     private Optional<Expectation> expectation(XmlNode e) {

@@ -41,6 +41,8 @@ public final class ScenarioRunner {
     private final Map<String, Joint> joints = new LinkedHashMap<>();
     private final List<String> bodies = new ArrayList<>();
     private final Marks marks = new Marks();
+    /** the arm's targets of the moveTo / moveBy phases, planned before the run */
+    private ArmMotions arm;
     private Timeline.Builder timeline;
     private long steps;
     private int sampleEvery;
@@ -94,11 +96,16 @@ public final class ScenarioRunner {
             double[] from = targets.stream()
                     .mapToDouble(t -> joints.get(t.joint()).target().value()).toArray();
             int n = stepsOf(phase.duration(quick));
+            double[][] path = phase instanceof Phase.CartesianMove c ? arm.targets(c) : null;
+            List<Joint> pathJoints = phase instanceof Phase.CartesianMove c ? arm.joints(c)
+                    : List.of();
             if (n == 0) {
                 setTargets(targets, from, 1.0);
+                setPath(pathJoints, path, 0);
             }
             for (int k = 1; k <= n; k++) {
                 setTargets(targets, from, (double) k / n);
+                setPath(pathJoints, path, k - 1);
                 rig.step();
                 steps++;
                 probe.ifPresent(p -> evaluations.forEach(e -> e.afterStep(p)));
@@ -143,6 +150,17 @@ public final class ScenarioRunner {
         }
     }
 
+    /** The planned arm targets of step {@code k} (0-based) of a Cartesian phase. */
+    private static void setPath(List<Joint> pathJoints, double[][] path, int k) {
+        if (path == null) {
+            return;
+        }
+        double[] q = path[Math.min(k, path.length - 1)];
+        for (int i = 0; i < pathJoints.size(); i++) {
+            pathJoints.get(i).target().set(q[i]);
+        }
+    }
+
     private void sample(Optional<BodyProbe> probe) {
         List<Double> row = new ArrayList<>();
         row.add(time());
@@ -162,6 +180,11 @@ public final class ScenarioRunner {
         for (Phase p : scenario.phases()) {
             if (p instanceof Phase.Move m) {
                 m.targets().forEach(t -> last.put(t.joint(), t.angle()));
+            } else if (p instanceof Phase.CartesianMove c) {
+                double[] q = arm.targets(c)[arm.targets(c).length - 1];
+                for (int i = 0; i < q.length; i++) {
+                    last.put(arm.joints(c).get(i).name(), q[i]);
+                }
             }
         }
         double worst = 0;
@@ -207,6 +230,7 @@ public final class ScenarioRunner {
                 }
             }
         }
+        planArm(all, problems);
         Set<String> named = new LinkedHashSet<>();
         scenario.expectations().forEach(x -> named.addAll(x.bodies()));
         Optional<BodyProbe> probe = rig.bodies();
@@ -225,6 +249,39 @@ public final class ScenarioRunner {
         bodies.addAll(named);
         if (!problems.isEmpty()) {
             throw new InputFileException(problems);
+        }
+    }
+
+    /** Plans the moveTo / moveBy phases (IK of every step) on the world's kinematics. */
+    private void planArm(Map<String, Joint> all, List<Problem> problems) {
+        List<Phase.CartesianMove> cartesian = scenario.phases().stream()
+                .filter(p -> p instanceof Phase.CartesianMove)
+                .map(p -> (Phase.CartesianMove) p).toList();
+        if (cartesian.isEmpty() || !problems.isEmpty()) {
+            return;
+        }
+        org.graspsim.world.AssembledWorld world = org.graspsim.world.WorldLoader.load(
+                scenario.world());
+        org.graspsim.kinematics.KinematicTree tree = new org.graspsim.kinematics.KinematicTree(
+                world);
+        List<String> missing = new ArrayList<>();
+        for (Phase.CartesianMove c : cartesian) {
+            for (String b : c.frame().map(f -> List.of(c.body(), f)).orElse(List.of(c.body()))) {
+                if (!tree.hasBody(b)) {
+                    missing.add(b);
+                    problems.add(new Problem(c.where(), "<" + c.tag() + "> names body '" + b
+                            + "', which " + scenario.world().getFileName() + " does not have"));
+                }
+            }
+        }
+        if (!missing.isEmpty()) {
+            return;
+        }
+        arm = new ArmMotions(scenario, world, all, quick, rig.timestep(), problems);
+        for (Phase.CartesianMove c : cartesian) {
+            if (arm.joints(c) != null) {
+                arm.joints(c).forEach(j -> joints.putIfAbsent(j.name(), j));
+            }
         }
     }
 
