@@ -76,7 +76,7 @@ public final class Benchmark {
         out.add(new Metric("recording_10min_memory_mb", recordingMemory(), "MB",
                 "heap growth while writing " + settings.recordingSeconds() + " s at 500 Hz"));
         out.add(new Metric("ik_solve_ms", ikSolveMs(), "ms",
-                "closed-form PA10 IK of hand/palm, all branches checked by FK, free world"));
+                "closed-form PA10 IK of hand/palm, all branches checked by FK; thread CPU time"));
         return out;
     }
 

@@ -11,13 +11,15 @@ import org.graspsim.world.JointPlan;
 /**
  * The time of one closed-form IK solve, for {@code graspsim bench}: random reachable poses of a
  * body (FK of random arm angles within the limits, fixed seed), each solved from the load
- * configuration, including the FK check of every solution.
+ * configuration, including the FK check of every solution. The time is the solving thread's
+ * CPU time (where the JVM measures it, else wall time), so that other processes sharing the
+ * machine do not count.
  */
 public final class IkTiming {
     private IkTiming() {}
 
     /**
-     * Mean wall time of one solve.
+     * Mean time of one solve.
      *
      * @param tree the world's kinematics
      * @param body the body to place, e.g. {@code hand/palm}
@@ -38,11 +40,15 @@ public final class IkTiming {
         }
         Map<String, Double> start = tree.loadPositions();
         int reached = 0;
-        long t0 = System.nanoTime();
+        java.lang.management.ThreadMXBean threads =
+                java.lang.management.ManagementFactory.getThreadMXBean();
+        boolean cpu = threads.isCurrentThreadCpuTimeSupported();
+        long t0 = cpu ? threads.getCurrentThreadCpuTime() : System.nanoTime();
         for (Pose t : targets) {
             reached += ik.solve(t, start).reachable() ? 1 : 0;
         }
-        double ms = (System.nanoTime() - t0) / 1e6 / solves;
+        long t1 = cpu ? threads.getCurrentThreadCpuTime() : System.nanoTime();
+        double ms = (t1 - t0) / 1e6 / solves;
         if (reached != solves) {
             throw new IllegalStateException("IK refused " + (solves - reached) + " of " + solves
                     + " reachable poses");

@@ -136,8 +136,11 @@ public final class Pa10Ik {
      * @return the solutions nearest first, or the nearest reachable pose when there are none
      */
     public IkResult solve(Pose target, Map<String, Double> current) {
-        Map<String, Double> cur = new HashMap<>(tree.loadPositions());
-        cur.putAll(current);
+        // joints missing from the map are at their load position (KinematicTree's default)
+        Map<String, Double> cur = new HashMap<>(current);
+        for (JointPlan j : arm) {
+            cur.putIfAbsent(j.name(), j.initial());
+        }
         Map<String, Double> zero = new HashMap<>(cur);
         arm.forEach(j -> zero.put(j.name(), 0.0));
         Pose g = target.times(tree.pose(body, zero).inverse());
