@@ -10,7 +10,7 @@
      fingertips: it dropped during the lift. One finger further from the thumb, the thumb's pad
      presses the middle of the block's face.
 
-     Arm poses: the hand horizontal, palm down, H1 22 cm out from the base's axis; heights of H1
+     Arm poses: the palm placed by inverse kinematics (moveTo / moveBy), the hand horizontal, palm down, H1 22 cm out from the base's axis; heights of H1
      in the comments. At the grasp height the hand's forearm (6.75 cm radius) passes 0.55 cm
      above the table. -->
 <scenario world="../worlds/grasp-lift.xml">
@@ -25,13 +25,11 @@
   <robot root="arm"/>
   <settings timestep="0.002" iterations="80"/>
 
-  <!-- approach: S1 to the block, the hand down to 6 cm above the grasp height (H1 at y 85.3);
+  <!-- approach (the palm in the object's frame, facing down; the arm turns S1 to it):
+       the palm straight to the block, the hand down to 6 cm above the grasp height (H1 at y 85.3);
        MF and RF curl into the fist, the thumb opens beside the block (pad 1.5 cm off its face) -->
-  <move duration="2">
-    <target joint="S1" angle="-27"/>
-    <target joint="S2" angle="-31.51"/>
-    <target joint="E1" angle="103.00"/>
-    <target joint="H1" angle="18.51"/>
+  <moveTo body="hand/palm" duration="2" frame="block-small" position="-4.7 9.8 -9.5"
+      rotation="1 0 0 90">
     <target joint="THJ5" angle="-25"/>
     <target joint="THJ4" angle="15"/>
     <target joint="THJ2" angle="-5"/>
@@ -40,14 +38,10 @@
     <target joint="MFJ0" angle="180"/>
     <target joint="RFJ3" angle="90"/>
     <target joint="RFJ0" angle="180"/>
-  </move>
-  <!-- down 6 cm (H1 at y 79.3): the block 0.3 cm beside the fist, its top 0.2 cm below the
+  </moveTo>
+  <!-- down 6 cm, a straight line (H1 at y 79.3): the block 0.3 cm beside the fist, its top 0.2 cm below the
        palm's surface -->
-  <move duration="1.5">
-    <target joint="S2" angle="-33.63"/>
-    <target joint="E1" angle="111.44"/>
-    <target joint="H1" angle="12.18"/>
-  </move>
+  <moveBy body="hand/palm" duration="1.5" position="0 -6 0"/>
   <!-- close slowly: the thumb's pad comes onto the block's face (contact at about THJ5 -5,
        THJ4 20, THJ2 5, THJ1 50) and pushes the block 0.3 cm against the fist; the targets lie a
        quarter of the closing motion beyond, so the thumb squeezes -->
@@ -57,12 +51,8 @@
     <target joint="THJ2" angle="7.5"/>
     <target joint="THJ1" angle="54"/>
   </move>
-  <!-- lift 10 cm (H1 at y 89.3) -->
-  <move duration="2">
-    <target joint="S2" angle="-29.69"/>
-    <target joint="E1" angle="97.01"/>
-    <target joint="H1" angle="22.68"/>
-  </move>
+  <!-- lift 10 cm straight up (H1 at y 89.3) -->
+  <moveBy body="hand/palm" duration="2" position="0 10 0"/>
   <mark name="grasped"/>
   <wait duration="10" quick="3"/>
 

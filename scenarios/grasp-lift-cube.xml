@@ -29,14 +29,12 @@
   <robot root="arm"/>
   <settings timestep="0.002" iterations="80"/>
 
-  <!-- approach: S1 to the cube, the hand down to 6 cm above the grasp height (H1 at y 85.5);
+  <!-- approach (the palm in the object's frame, facing down; the arm turns S1 to it):
+       the palm straight to the cube, the hand down to 6 cm above the grasp height (H1 at y 85.5);
        MF and RF curl into the fist, the thumb opens beside the cube: its pad 1.5 cm off the
        cube's face, its middle phalanx clear of the cube as the hand comes down -->
-  <move duration="2">
-    <target joint="S1" angle="-9"/>
-    <target joint="S2" angle="-31.43"/>
-    <target joint="E1" angle="102.71"/>
-    <target joint="H1" angle="18.71"/>
+  <moveTo body="hand/palm" duration="2" frame="cube" position="-4.3 10.5 -9.5"
+      rotation="1 0 0 90">
     <target joint="THJ5" angle="-20"/>
     <target joint="THJ4" angle="20"/>
     <target joint="THJ2" angle="10"/>
@@ -45,14 +43,10 @@
     <target joint="MFJ0" angle="180"/>
     <target joint="RFJ3" angle="90"/>
     <target joint="RFJ0" angle="180"/>
-  </move>
-  <!-- down 6 cm (H1 at y 79.5): the cube stands 0.3 cm beside the fist, its top 1.4 cm under
+  </moveTo>
+  <!-- down 6 cm, a straight line (H1 at y 79.5): the cube stands 0.3 cm beside the fist, its top 1.4 cm under
        the straight first finger -->
-  <move duration="1.5">
-    <target joint="S2" angle="-33.57"/>
-    <target joint="E1" angle="111.17"/>
-    <target joint="H1" angle="12.40"/>
-  </move>
+  <moveBy body="hand/palm" duration="1.5" position="0 -6 0"/>
   <!-- close slowly: THJ2 and THJ1 turn the thumb's pad onto the cube's face; it pushes the cube
        0.3 cm over the foam against the fist. The pad touches at about THJ2 30, THJ1 30; the
        targets lie a quarter of the closing motion beyond, so the thumb squeezes. The first
@@ -62,12 +56,8 @@
     <target joint="THJ2" angle="35"/>
     <target joint="THJ1" angle="32.5"/>
   </move>
-  <!-- lift 10 cm (H1 at y 89.5) -->
-  <move duration="2">
-    <target joint="S2" angle="-29.59"/>
-    <target joint="E1" angle="96.70"/>
-    <target joint="H1" angle="22.89"/>
-  </move>
+  <!-- lift 10 cm straight up (H1 at y 89.5) -->
+  <moveBy body="hand/palm" duration="2" position="0 10 0"/>
   <mark name="grasped"/>
   <wait duration="10" quick="3"/>
 

@@ -50,11 +50,13 @@ final class ArmMotions {
      * @param robotJoints every robot joint by its robot name, at time 0
      * @param quick whether the quick durations apply
      * @param timestep the step length, s
+     * @param startFromTargets start from the robot joints' targets at time 0 (the simulator);
+     *     false starts from the world's load positions (the mock, whose joints start at 0)
      * @param problems receives every phase that cannot be planned
      */
     ArmMotions(Scenario scenario, org.graspsim.world.AssembledWorld world,
             Map<String, Joint> robotJoints, boolean quick, double timestep,
-            List<Problem> problems) {
+            boolean startFromTargets, List<Problem> problems) {
         this.tree = new KinematicTree(world);
         for (org.graspsim.world.DevicePlan d : world.devices()) {
             String j = d.joints().get("joint");
@@ -68,7 +70,7 @@ final class ArmMotions {
         Map<String, Double> config = new HashMap<>(tree.loadPositions());
         for (String full : tree.loadPositions().keySet()) {
             Joint j = robotJoint(full);
-            if (j != null) {
+            if (j != null && startFromTargets) {
                 config.put(full, j.target().value());
             }
         }
@@ -88,6 +90,17 @@ final class ArmMotions {
                 }
             } else if (p instanceof Phase.CartesianMove c) {
                 try {
+                    for (TargetSetting t : c.targets()) {
+                        String f = fullOf.get(t.joint());
+                        if (f != null && tree.chain(c.body()).stream()
+                                .anyMatch(j -> j.name().equals(f))) {
+                            problems.add(new Problem(t.where(), "<target joint=\"" + t.joint()
+                                    + "\"> in <" + c.tag() + ">: the joint moves " + c.body()
+                                    + ", whose path the arm follows; set it in a <move> before"));
+                        } else if (f != null) {
+                            config.put(f, t.angle());
+                        }
+                    }
                     plan(c, config, quick, timestep, problems);
                 } catch (GraspsimException e) {
                     problems.add(new Problem(c.where(), "<" + c.tag() + ">: " + e.getMessage()));

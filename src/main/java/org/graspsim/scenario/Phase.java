@@ -96,6 +96,8 @@ public sealed interface Phase permits Phase.Move, Phase.Wait, Phase.Mark, Phase.
      *     origin (in {@code frame}); empty keeps the orientation
      * @param frame the body whose frame the values are given in (its pose at the phase's start),
      *     empty for the world
+     * @param targets other joints (the fingers) that ramp linearly during the motion, as in a
+     *     {@link Move}
      * @param seconds the duration, s
      * @param quickSeconds the duration under {@code --quick}, s
      * @param where the element
@@ -103,10 +105,11 @@ public sealed interface Phase permits Phase.Move, Phase.Wait, Phase.Mark, Phase.
     record CartesianMove(String body, boolean relative, java.util.Optional<
             org.graspsim.core.math.Vec3> position,
             java.util.Optional<org.graspsim.core.math.Quat> rotation,
-            java.util.Optional<String> frame, double seconds, double quickSeconds,
-            SourceLocation where) implements Phase {
+            java.util.Optional<String> frame, List<TargetSetting> targets, double seconds,
+            double quickSeconds, SourceLocation where) implements Phase {
         /** Checks the components. */
         public CartesianMove {
+            targets = List.copyOf(targets);
             Objects.requireNonNull(body, "body");
             Objects.requireNonNull(position, "position");
             Objects.requireNonNull(rotation, "rotation");

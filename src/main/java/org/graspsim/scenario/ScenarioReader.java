@@ -134,24 +134,7 @@ public final class ScenarioReader {
             case "move" -> {
                 Optional<Double> d = duration(c, "duration");
                 double quick = duration(c, "quick").orElse(d.orElse(0.0));
-                List<TargetSetting> targets = new ArrayList<>();
-                Set<String> seen = new HashSet<>();
-                for (XmlNode t : c.children()) {
-                    checkAttributes(t);
-                    if (!t.name().equals("target")) {
-                        problem(t.where(), "unknown element <" + t.name() + "> in <move>;"
-                                + " valid: target");
-                        continue;
-                    }
-                    Optional<String> joint = required(t, "joint");
-                    Optional<Double> angle = required(t, "angle")
-                            .flatMap(v -> number(t, "angle", v));
-                    joint.filter(j -> !seen.add(j)).ifPresent(j -> problem(t.where(),
-                            "joint '" + j + "' has two targets in one <move>"));
-                    if (joint.isPresent() && angle.isPresent()) {
-                        targets.add(new TargetSetting(joint.get(), angle.get(), t.where()));
-                    }
-                }
+                List<TargetSetting> targets = targets(c);
                 if (c.children().isEmpty()) {
                     problem(c.where(), "<move> has no <target joint=\"...\" angle=\"...\"/>");
                 }
@@ -177,9 +160,32 @@ public final class ScenarioReader {
         }
     }
 
+    /** The {@code <target>} children of a move. */
+    private List<TargetSetting> targets(XmlNode c) {
+        List<TargetSetting> targets = new ArrayList<>();
+        Set<String> seen = new HashSet<>();
+        for (XmlNode t : c.children()) {
+            checkAttributes(t);
+            if (!t.name().equals("target")) {
+                problem(t.where(), "unknown element <" + t.name() + "> in <" + c.name() + ">;"
+                        + " valid: target");
+                continue;
+            }
+            Optional<String> joint = required(t, "joint");
+            Optional<Double> angle = required(t, "angle")
+                    .flatMap(v -> number(t, "angle", v));
+            joint.filter(j -> !seen.add(j)).ifPresent(j -> problem(t.where(),
+                    "joint '" + j + "' has two targets in one <" + c.name() + ">"));
+            if (joint.isPresent() && angle.isPresent()) {
+                targets.add(new TargetSetting(joint.get(), angle.get(), t.where()));
+            }
+        }
+        return targets;
+    }
+
     /** {@code <moveTo>} / {@code <moveBy>}: body, duration, position "x y z", rotation "ax ay az deg". */
     private Optional<Phase> cartesian(XmlNode c) {
-        noChildren(c);
+        List<TargetSetting> targets = targets(c);
         boolean relative = c.name().equals("moveBy");
         Optional<String> body = required(c, "body");
         Optional<Double> d = duration(c, "duration");
@@ -206,7 +212,7 @@ public final class ScenarioReader {
             return Optional.empty();
         }
         return Optional.of(new Phase.CartesianMove(body.get(), relative, position, rotation,
-                frame, d.get(), quick, c.where()));
+                frame, targets, d.get(), quick, c.where()));
     }
 
     private Optional<double[]> numbers(XmlNode e, String attribute, String v, int count,

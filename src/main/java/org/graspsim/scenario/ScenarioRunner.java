@@ -92,7 +92,7 @@ public final class ScenarioRunner {
                 continue;
             }
             List<TargetSetting> targets = phase instanceof Phase.Move mv ? mv.targets()
-                    : List.of();
+                    : phase instanceof Phase.CartesianMove cm ? cm.targets() : List.of();
             double[] from = targets.stream()
                     .mapToDouble(t -> joints.get(t.joint()).target().value()).toArray();
             int n = stepsOf(phase.duration(quick));
@@ -181,6 +181,7 @@ public final class ScenarioRunner {
             if (p instanceof Phase.Move m) {
                 m.targets().forEach(t -> last.put(t.joint(), t.angle()));
             } else if (p instanceof Phase.CartesianMove c) {
+                c.targets().forEach(t -> last.put(t.joint(), t.angle()));
                 double[] q = arm.targets(c)[arm.targets(c).length - 1];
                 for (int i = 0; i < q.length; i++) {
                     last.put(arm.joints(c).get(i).name(), q[i]);
@@ -209,10 +210,9 @@ public final class ScenarioRunner {
             r.joints().forEach(j -> all.putIfAbsent(j.name(), j));
         }
         for (Phase p : scenario.phases()) {
-            if (!(p instanceof Phase.Move m)) {
-                continue;
-            }
-            for (TargetSetting t : m.targets()) {
+            List<TargetSetting> scripted = p instanceof Phase.Move m ? m.targets()
+                    : p instanceof Phase.CartesianMove c ? c.targets() : List.of();
+            for (TargetSetting t : scripted) {
                 Joint j = all.get(t.joint());
                 if (j == null) {
                     problems.add(new Problem(t.where(), "<target> joint=\"" + t.joint()
@@ -277,7 +277,8 @@ public final class ScenarioRunner {
         if (!missing.isEmpty()) {
             return;
         }
-        arm = new ArmMotions(scenario, world, all, quick, rig.timestep(), problems);
+        arm = new ArmMotions(scenario, world, all, quick, rig.timestep(),
+                rig.bodies().isPresent(), problems);
         for (Phase.CartesianMove c : cartesian) {
             if (arm.joints(c) != null) {
                 arm.joints(c).forEach(j -> joints.putIfAbsent(j.name(), j));
