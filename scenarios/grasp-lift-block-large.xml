@@ -10,7 +10,7 @@
      weight needs about 1 N of squeeze per side at the fingers' friction (0.5 against the
      wood); the thumb's motors give several times that.
 
-     Arm poses: the hand horizontal, palm down, H1 22 cm out from the base's axis; heights of H1
+     Arm poses: the palm placed by inverse kinematics (moveTo / moveBy), the hand horizontal, palm down, H1 22 cm out from the base's axis; heights of H1
      in the comments. -->
 <scenario world="../worlds/grasp-lift.xml">
   <description>Turn to the large block, curl the middle and ring fingers into a downward fist
@@ -24,13 +24,11 @@
   <robot root="arm"/>
   <settings timestep="0.002" iterations="80"/>
 
-  <!-- approach: S1 to the block, the hand down to 6 cm above the grasp height (H1 at y 88.3);
+  <!-- approach (the palm in the object's frame, facing down; the arm turns S1 to it):
+       the palm straight to the block, the hand down to 6 cm above the grasp height (H1 at y 88.3);
        MF and RF curl into the fist, the thumb opens beside the block (pad 1.5 cm off its face) -->
-  <move duration="2">
-    <target joint="S1" angle="9"/>
-    <target joint="S2" angle="-30.17"/>
-    <target joint="E1" angle="98.54"/>
-    <target joint="H1" angle="21.64"/>
+  <moveTo body="hand/palm" duration="2" frame="block-large" position="-4.5 11.3 -8.7"
+      rotation="1 0 0 90">
     <target joint="THJ5" angle="-35"/>
     <target joint="THJ4" angle="25"/>
     <target joint="THJ2" angle="15"/>
@@ -39,14 +37,10 @@
     <target joint="MFJ0" angle="180"/>
     <target joint="RFJ3" angle="90"/>
     <target joint="RFJ0" angle="180"/>
-  </move>
-  <!-- down 6 cm (H1 at y 82.3): the block 0.3 cm beside the fist, its top 0.2 cm below the
+  </moveTo>
+  <!-- down 6 cm, a straight line (H1 at y 82.3): the block 0.3 cm beside the fist, its top 0.2 cm below the
        palm's surface -->
-  <move duration="1.5">
-    <target joint="S2" angle="-32.66"/>
-    <target joint="E1" angle="107.30"/>
-    <target joint="H1" angle="15.36"/>
-  </move>
+  <moveBy body="hand/palm" duration="1.5" position="0 -6 0"/>
   <!-- close slowly: the thumb's pad comes onto the block's face (contact at about THJ5 -20,
        THJ4 30, THJ2 20, THJ1 40) and pushes the block 0.3 cm against the fist; the targets lie
        a quarter of the closing motion beyond, so the thumb squeezes -->
@@ -56,12 +50,8 @@
     <target joint="THJ2" angle="21"/>
     <target joint="THJ1" angle="45"/>
   </move>
-  <!-- lift 10 cm (H1 at y 92.3) -->
-  <move duration="2">
-    <target joint="S2" angle="-28.12"/>
-    <target joint="E1" angle="92.29"/>
-    <target joint="H1" angle="25.83"/>
-  </move>
+  <!-- lift 10 cm straight up (H1 at y 92.3) -->
+  <moveBy body="hand/palm" duration="2" position="0 10 0"/>
   <mark name="grasped"/>
   <wait duration="10" quick="3"/>
 
