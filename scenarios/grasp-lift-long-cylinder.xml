@@ -16,7 +16,9 @@
      fingers under and round the cylinder doing what the thesis's finger under it did.
 
      Arm poses: the hand horizontal, H1 22 cm out from the base's axis at the height of the
-     cylinder's centre of mass (y 87), 10 cm higher after the lift. -->
+     cylinder's centre of mass (y 87), 10 cm higher after the lift. The approach and the
+     sideways swing about the arm's vertical axis (S1) stay joint motions: the swing is meant
+     to be an arc; the lift is a straight line of the palm (moveBy). -->
 <scenario world="../worlds/grasp-lift.xml">
   <description>Turn the hand so that the palm faces the upright cylinder, the thumb up; bring it
     beside the cylinder at the height of its middle, swing it sideways (S1) until the cylinder
@@ -59,12 +61,8 @@
     <target joint="LFJ3" angle="90"/>
     <target joint="LFJ0" angle="180"/>
   </move>
-  <!-- lift 10 cm (H1 at y 97) -->
-  <move duration="2">
-    <target joint="S2" angle="-25.27"/>
-    <target joint="E1" angle="84.43"/>
-    <target joint="H1" angle="30.84"/>
-  </move>
+  <!-- lift 10 cm straight up (H1 at y 97) -->
+  <moveBy body="hand/palm" duration="2" position="0 10 0"/>
   <mark name="grasped"/>
   <wait duration="10" quick="3"/>
 
