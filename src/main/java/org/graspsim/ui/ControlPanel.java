@@ -52,6 +52,9 @@ final class ControlPanel {
     });
     private final Timer timer = new Timer(1000 / REFRESH_HZ, e -> tick());
     private boolean robotFailed;
+    /** the palm's Cartesian jog, where the world has a PA10 carrying hand/palm */
+    private final Optional<CartesianJog> jog;
+    private final List<org.graspsim.robot.sim.SimulatedRobot> jogRobots = new ArrayList<>();
     private final Optional<ViewSwitches> view;
     private final java.util.EnumMap<ViewSwitches.Switch, javax.swing.JCheckBox> viewBoxes =
             new java.util.EnumMap<>(ViewSwitches.Switch.class);
@@ -81,6 +84,9 @@ final class ControlPanel {
         south.setLayout(new BoxLayout(south, BoxLayout.Y_AXIS));
         view.ifPresent(v -> south.add(viewRow(v)));
         glove.ifPresent(g -> south.add(g.component()));
+        this.jog = setup.simulation().flatMap(s -> CartesianJog.forSimulation(s, robot, errors,
+                jogRobots));
+        jog.ifPresent(j -> south.add(j.component()));
         status.setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
         south.add(status);
         component.add(south, BorderLayout.SOUTH);
@@ -137,6 +143,11 @@ final class ControlPanel {
         return row;
     }
 
+    /** The Cartesian jog, for tests. */
+    Optional<CartesianJog> jog() {
+        return jog;
+    }
+
     /** The check box of a view switch, for tests. */
     Optional<javax.swing.JCheckBox> viewBox(ViewSwitches.Switch s) {
         return Optional.ofNullable(viewBoxes.get(s));
@@ -185,6 +196,7 @@ final class ControlPanel {
      */
     void shutDown() {
         glove.ifPresent(GloveControls::stopNow);
+        jogRobots.forEach(org.graspsim.robot.sim.SimulatedRobot::close);
         RuntimeException failed = null;
         if (simulation.isPresent()) {
             try {
