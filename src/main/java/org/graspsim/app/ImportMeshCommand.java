@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.graspsim.core.Bounds;
 import org.graspsim.mesh.MeshImport;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
@@ -54,24 +55,39 @@ final class ImportMeshCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        if (!(mass > 0) || Double.isInfinite(mass)) {
-            throw new ParameterException(spec.commandLine(), "--mass must be > 0 g, was " + mass);
+        if (!Bounds.MASS.contains(mass)) {
+            throw new ParameterException(spec.commandLine(), "--mass is " + mass
+                    + " g; expected " + Bounds.MASS.describe());
         }
         MeshImport.Scaling scaling = size == null ? new MeshImport.Scaling(Double.NaN, 1)
                 : new MeshImport.Scaling(size.size, size.scale);
-        if (!Double.isNaN(scaling.size()) && !(scaling.size() > 0)) {
-            throw new ParameterException(spec.commandLine(), "--size must be > 0 cm");
+        if (!Double.isNaN(scaling.size()) && !Bounds.LENGTH.contains(scaling.size())) {
+            throw new ParameterException(spec.commandLine(), "--size is " + scaling.size()
+                    + " cm; expected " + Bounds.LENGTH.describe());
         }
-        if (Double.isNaN(scaling.size()) && !(scaling.scale() > 0)) {
-            throw new ParameterException(spec.commandLine(), "--scale must be > 0");
+        if (Double.isNaN(scaling.size()) && !Bounds.SCALE.contains(scaling.scale())) {
+            throw new ParameterException(spec.commandLine(), "--scale is " + scaling.scale()
+                    + "; expected " + Bounds.SCALE.describe());
         }
         if (!Files.exists(input)) {
             throw new org.graspsim.core.InputException(input + ": no such file or folder");
         }
+        if (!Files.isDirectory(input)) {
+            OutputPaths.check(out, "--out");
+        } else if (Files.exists(out) && !Files.isDirectory(out)) {
+            throw new org.graspsim.core.InputException("--out " + out + " is a file; importing"
+                    + " the folder " + input + " needs --out DIR (a folder)");
+        }
         PrintWriter o = spec.commandLine().getOut();
-        List<MeshImport.Result> results = Files.isDirectory(input)
-                ? MeshImport.importFolder(input, mass, scaling, out)
-                : List.of(MeshImport.importFile(input, mass, scaling, name, out));
+        List<String> failures = List.of();
+        List<MeshImport.Result> results;
+        if (Files.isDirectory(input)) {
+            MeshImport.FolderResult f = MeshImport.importFolder(input, mass, scaling, out);
+            results = f.results();
+            failures = f.failures();
+        } else {
+            results = List.of(MeshImport.importFile(input, mass, scaling, name, out));
+        }
         for (MeshImport.Result r : results) {
             o.printf(Locale.ROOT, "%s -> %s: prototype '%s', %d triangles, scale %.6g, %s%s%n",
                     r.load().file(), r.prototypeFile(), r.name(), r.load().mesh().triangleCount(),
@@ -80,8 +96,15 @@ final class ImportMeshCommand implements Callable<Integer> {
                             ? ", open mesh (surface method)" : "");
             r.load().warnings().forEach(w -> o.println("  warning: " + w));
         }
-        if (Files.isDirectory(input)) {
+        if (Files.isDirectory(input) && !results.isEmpty()) {
             o.println("library: " + out.resolve("library.xml"));
+        }
+        if (!failures.isEmpty()) {
+            o.flush();
+            throw new org.graspsim.core.InputException(failures.size() + " of "
+                    + (failures.size() + results.size()) + " mesh files in " + input
+                    + " could not be imported" + (results.isEmpty() ? "" : " (the others were)")
+                    + ":\n" + String.join("\n", failures));
         }
         return Main.OK;
     }

@@ -84,6 +84,12 @@ public final class Main implements Runnable {
                 commandLine.getErr().println(g.getMessage());
                 return BAD_INPUT;
             }
+            if (ex instanceof java.io.UncheckedIOException io) {
+                // the machine refused a read or write the user asked for (disk full, no right
+                // to write, a device): not a bug; the message names the file
+                commandLine.getErr().println("graspsim: " + io.getMessage());
+                return BAD_INPUT;
+            }
             commandLine.getErr().println("internal error: " + ex);
             ex.printStackTrace(commandLine.getErr());
             return INTERNAL_ERROR;

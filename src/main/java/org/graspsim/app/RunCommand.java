@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.graspsim.core.Bounds;
 import org.graspsim.record.Recorder;
 import org.graspsim.record.StateFile;
 import org.graspsim.record.StateSnapshot;
@@ -28,7 +29,8 @@ final class RunCommand implements Callable<Integer> {
     private double duration;
 
     @Option(names = "--timestep", paramLabel = "S",
-            description = "internal timestep, s (default: the world's, usually 0.002)")
+            description = "internal timestep, s, 1e-5 .. 0.1 (default: the world's, usually"
+                    + " 0.002)")
     private Double timestep;
 
     @Option(names = "--iterations", paramLabel = "N",
@@ -61,18 +63,18 @@ final class RunCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        if (!(duration >= 0) || Double.isInfinite(duration)) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
-                    "--duration must be a finite number of seconds >= 0, was " + duration);
+        // SIGTERM / Ctrl-C: finish the step in progress, complete the log, write the report
+        // and the state for the time reached; the JVM then exits with 143 / 130
+        try (ShutdownGuard signal = ShutdownGuard.install(() -> { })) {
+            return run(signal);
         }
-        if (timestep != null && !(timestep > 0 && timestep <= 0.1)) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
-                    "--timestep must be in (0, 0.1] s, was " + timestep);
-        }
-        if (iterations != null && (iterations < 1 || iterations > 1000)) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
-                    "--iterations must be in 1..1000, was " + iterations);
-        }
+    }
+
+    private int run(ShutdownGuard signal) {
+        checkOptions();
+        OutputPaths.check(report, "--report");
+        OutputPaths.check(record, "--record");
+        OutputPaths.check(saveState, "--save-state");
         SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
         Simulator sim = sw.simulator();
         if (loadState != null) {
@@ -87,21 +89,57 @@ final class RunCommand implements Callable<Integer> {
         if (iterations != null) {
             sim.setIterations(iterations);
         }
-        if (every < 1) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
-                    "--every must be >= 1, was " + every);
-        }
         Recorder recorder = record == null ? null
                 : Recorder.start(sw, record, world.toString(), every);
         long start = System.nanoTime();
         try {
-            sim.step(duration);
+            sim.step(duration, signal::requested);
         } finally {
             if (recorder != null) {
                 recorder.stop();
             }
         }
         double wall = (System.nanoTime() - start) / 1e9;
+        summary(sim, wall);
+        if (report != null) {
+            StateReport.write(sw, world.toString(), report);
+            spec.commandLine().getOut().println("report written to " + report);
+        }
+        if (saveState != null) {
+            StateFile.write(StateSnapshot.capture(sw, world.toString()), saveState);
+            spec.commandLine().getOut().println("state written to " + saveState);
+        }
+        if (signal.requested()) {
+            PrintWriter err = spec.commandLine().getErr();
+            err.printf(Locale.ROOT, "graspsim run: stopped by a signal (SIGTERM or SIGINT)"
+                    + " at t = %.4f s after %d steps; %s%n", sim.time(), sim.steps(),
+                    record == null && report == null && saveState == null ? "nothing to write"
+                            : "the log is complete and the report and state are written"
+                                    + " for that time");
+            err.flush();
+            spec.commandLine().getOut().flush();
+        }
+        return Main.OK;
+    }
+
+    private void checkOptions() {
+        bad(Bounds.DURATION.problem(duration, "--duration"));
+        if (timestep != null) {
+            bad(Bounds.TIMESTEP.problem(timestep, "--timestep"));
+        }
+        if (iterations != null) {
+            bad(Bounds.ITERATIONS.problem(iterations, "--iterations"));
+        }
+        bad(Bounds.EVERY.problem(every, "--every"));
+    }
+
+    private void bad(java.util.Optional<String> problem) {
+        if (problem.isPresent()) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(), problem.get());
+        }
+    }
+
+    private void summary(Simulator sim, double wall) {
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "world %s: %d bodies, %d joints%n", world,
                 sim.physics().bodies().size(), sim.physics().joints().size());
@@ -114,14 +152,5 @@ final class RunCommand implements Callable<Integer> {
         if (record != null) {
             out.println("log written to " + record);
         }
-        if (report != null) {
-            StateReport.write(sw, world.toString(), report);
-            out.println("report written to " + report);
-        }
-        if (saveState != null) {
-            StateFile.write(StateSnapshot.capture(sw, world.toString()), saveState);
-            out.println("state written to " + saveState);
-        }
-        return Main.OK;
     }
 }

@@ -42,6 +42,14 @@ public final class MeshImport {
             MassProperties mass, String collision) {}
 
     /**
+     * What a folder import produced.
+     *
+     * @param results one per mesh imported, in file name order
+     * @param failures one message per mesh file that could not be imported (file and reason)
+     */
+    public record FolderResult(List<Result> results, List<String> failures) {}
+
+    /**
      * Imports one mesh file into a prototype file.
      *
      * @param meshFile the mesh
@@ -61,6 +69,13 @@ public final class MeshImport {
             throw new InputException(meshFile + ": cannot scale a mesh whose bounding box is "
                     + b.size() + " to size " + scaling.size() + " cm");
         }
+        if (!org.graspsim.core.Bounds.SCALE.contains(scale)
+                || !org.graspsim.core.Bounds.LENGTH.contains(longest * scale)) {
+            throw new InputException(String.format(Locale.ROOT, "%s: scaled by %.6g its longest"
+                    + " edge would be %.6g cm; expected a scale in %s and a size in %s",
+                    meshFile, scale, longest * scale, org.graspsim.core.Bounds.SCALE.describe(),
+                    org.graspsim.core.Bounds.LENGTH.describe()));
+        }
         TriangleMesh scaled = load.mesh().scaled(new Vec3(scale, scale, scale));
         MassProperties mp = MassProperties.of(scaled, mass);
         String collision = Convexity.of(scaled).convex() ? "hull" : "concave";
@@ -77,9 +92,10 @@ public final class MeshImport {
      * @param mass the mass of each object, g
      * @param scaling the size or scale of each
      * @param outDir the folder for the prototype files (created if needed)
-     * @return one result per mesh, in file name order
+     * @return one result per mesh imported and one message per mesh that could not be: the
+     *     good ones are imported (and listed in the library) even when others fail
      */
-    public static List<Result> importFolder(Path folder, double mass, Scaling scaling,
+    public static FolderResult importFolder(Path folder, double mass, Scaling scaling,
             Path outDir) {
         List<Path> meshes;
         try (Stream<Path> s = Files.list(folder)) {
@@ -93,18 +109,31 @@ public final class MeshImport {
                     MeshFiles.EXTENSIONS) + ") in this folder");
         }
         List<Result> results = new ArrayList<>();
+        List<String> failures = new ArrayList<>();
+        java.util.Map<String, Long> baseCounts = meshes.stream().collect(
+                java.util.stream.Collectors.groupingBy(m -> baseName(m).toLowerCase(Locale.ROOT),
+                        java.util.stream.Collectors.counting()));
         StringBuilder lib = new StringBuilder("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
                 + "<!-- Object library imported by graspsim import-mesh from " + folder + " -->\n"
                 + "<library>\n");
         for (Path m : meshes) {
-            String name = baseName(m);
-            Result r = importFile(m, mass, scaling, name, outDir.resolve(name + ".xml"));
-            results.add(r);
-            lib.append("  <prototype file=\"").append(escape(name)).append(".xml\"/>\n");
+            // cube.obj and cube.off in one folder become cube_obj and cube_off, not one cube.xml
+            String name = baseCounts.get(baseName(m).toLowerCase(Locale.ROOT)) > 1
+                    ? baseName(m) + "_" + extension(m) : baseName(m);
+            try {
+                Result r = importFile(m, mass, scaling, name, outDir.resolve(name + ".xml"));
+                results.add(r);
+                lib.append("  <prototype file=\"").append(escape(name)).append(".xml\"/>\n");
+            } catch (InputException e) {
+                failures.add(e.getMessage().startsWith(m.toString()) ? e.getMessage()
+                        : m + ": " + e.getMessage());
+            }
         }
         lib.append("</library>\n");
-        write(outDir.resolve("library.xml"), lib.toString());
-        return results;
+        if (!results.isEmpty()) {
+            write(outDir.resolve("library.xml"), lib.toString());
+        }
+        return new FolderResult(results, failures);
     }
 
     private static String xml(Path meshFile, Path out, String name, MeshLoad load, double scale,
@@ -129,7 +158,7 @@ public final class MeshImport {
                     <position>%s %s %s</position>
                   </geometry>
                 </prototype>
-                """, escape(meshFile.getFileName().toString()), load.mesh().vertexCount(),
+                """, comment(meshFile.getFileName().toString()), load.mesh().vertexCount(),
                 load.mesh().triangleCount(), method, num(scale), b.size().x(), b.size().y(),
                 b.size().z(), collision.equals("hull") ? "convex hull (the mesh is convex)"
                         : "concave (the mesh is not convex)",
@@ -142,8 +171,8 @@ public final class MeshImport {
             Path parent = out.toAbsolutePath().getParent();
             Files.createDirectories(parent);
             Files.writeString(out, text);
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + out + ": " + e.getMessage(), e);
+        } catch (IOException | UncheckedIOException e) {
+            throw new InputException("cannot write " + out + ": " + e.getMessage(), e);
         }
     }
 
@@ -165,8 +194,13 @@ public final class MeshImport {
         return Double.toString(d);
     }
 
+    /** Escapes text and attribute values (names, paths): they are kept exactly. */
     private static String escape(String s) {
-        return s.replace("&", "&amp;").replace("<", "&lt;").replace("\"", "&quot;")
-                .replace("--", "- -");
+        return s.replace("&", "&amp;").replace("<", "&lt;").replace("\"", "&quot;");
+    }
+
+    /** Text inside a comment, where "--" is not allowed and no escape exists. */
+    private static String comment(String s) {
+        return s.replace("--", "- -").replaceAll("-$", "- ");
     }
 }

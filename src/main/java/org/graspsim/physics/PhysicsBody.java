@@ -120,6 +120,20 @@ public final class PhysicsBody {
     }
 
     /**
+     * Whether the body's world transform holds only finite numbers (a body that blew up does
+     * not; its {@link #pose()} is then undefined).
+     *
+     * @return true when position and orientation are finite
+     */
+    public boolean isFinite() {
+        rigidBody.getWorldTransform(scratch);
+        javax.vecmath.Matrix3f m = scratch.basis;
+        return Float.isFinite(scratch.origin.x) && Float.isFinite(scratch.origin.y)
+                && Float.isFinite(scratch.origin.z) && Float.isFinite(m.m00 + m.m01 + m.m02
+                        + m.m10 + m.m11 + m.m12 + m.m20 + m.m21 + m.m22);
+    }
+
+    /**
      * The prototype origin's pose in the world.
      *
      * @return the pose, cm

@@ -289,6 +289,10 @@ public final class PhysicsJoint {
         if (plan.type() != JointType.HINGE) {
             return;
         }
+        if (!parent.isFinite() || !child.isFinite()) {
+            value = Double.NaN; // blown up: the simulator reports the divergence
+            return;
+        }
         double raw = rawAngle();
         double turns = Math.rint((value - raw) / (2 * Math.PI));
         value = raw + turns * 2 * Math.PI;

@@ -24,14 +24,32 @@ final class MockRig implements Rig {
     private final MockRobot mock;
     private final double timestep;
 
+    private final Set<String> worldBodies;
+
     MockRig(MockRobot mock, double timestep) {
+        this(mock, timestep, Set.of());
+    }
+
+    MockRig(MockRobot mock, double timestep, Set<String> worldBodies) {
         this.mock = mock;
         this.timestep = Checks.positive(timestep, "timestep");
+        this.worldBodies = Set.copyOf(worldBodies);
+    }
+
+    @Override
+    public Set<String> worldBodies() {
+        return worldBodies;
     }
 
     /** A mock with the joints of the scenario's robots; the world is loaded only to read them. */
     static MockRobot likeWorld(Scenario scenario) {
+        return likeWorld(scenario, new java.util.HashSet<>());
+    }
+
+    /** As {@link #likeWorld(Scenario)}, also collecting the world's body names. */
+    static MockRobot likeWorld(Scenario scenario, Set<String> bodies) {
         SimulatedWorld world = SimulatedWorld.load(scenario.world());
+        bodies.addAll(world.simulator().physics().bodies().keySet());
         Map<String, Limit> limits = new LinkedHashMap<>();
         for (String root : scenario.robotRoots()) {
             try (SimulatedRobot r = SimulatedRobot.attach(world, root)) {

@@ -64,6 +64,16 @@ public interface Rig extends AutoCloseable {
      */
     Set<String> robotBodies();
 
+    /**
+     * The names of every body of the world, also where they cannot be probed (the mock), so
+     * that a scenario naming a body the world lacks is refused the same way on every rig.
+     *
+     * @return body names, empty when unknown
+     */
+    default Set<String> worldBodies() {
+        return bodies().map(BodyProbe::bodies).orElse(Set.of());
+    }
+
     /** Releases the robots (and completes a recording). */
     @Override
     void close();
@@ -118,6 +128,8 @@ public interface Rig extends AutoCloseable {
      * @throws org.graspsim.core.InputException if the world or a robot root is broken
      */
     static Rig mock(Scenario scenario) {
-        return mock(MockRig.likeWorld(scenario), scenario.stepLength());
+        Set<String> bodies = new java.util.LinkedHashSet<>();
+        MockRobot m = MockRig.likeWorld(scenario, bodies);
+        return new MockRig(m, scenario.stepLength(), bodies);
     }
 }

@@ -77,7 +77,8 @@ public final class ScenarioReader {
                 case "robot" -> required(c, "root").ifPresent(robots::add);
                 case "settings" -> {
                     timestep = c.attribute("timestep").flatMap(v -> number(c, "timestep", v))
-                            .filter(v -> positive(c, "timestep", v, "s"));
+                            .filter(v -> ranged(c, "timestep", v,
+                                    org.graspsim.core.Bounds.TIMESTEP));
                     iterations = c.attribute("iterations").flatMap(v -> count(c, v));
                 }
                 case "move", "wait", "mark" -> {
@@ -281,17 +282,27 @@ public final class ScenarioReader {
         return false;
     }
 
+    private boolean ranged(XmlNode e, String attribute, double v,
+            org.graspsim.core.Bounds.Range range) {
+        if (range.contains(v)) {
+            return true;
+        }
+        problem(e.where(), "<" + e.name() + "> " + attribute + "=\"" + format(v) + "\": expected"
+                + " " + range.describe());
+        return false;
+    }
+
     private Optional<Integer> count(XmlNode e, String v) {
         try {
             int n = Integer.parseInt(v.trim());
-            if (n >= 1 && n <= 10000) {
+            if (org.graspsim.core.Bounds.ITERATIONS.contains(n)) {
                 return Optional.of(n);
             }
         } catch (NumberFormatException x) {
             // reported below
         }
         problem(e.where(), "<" + e.name() + "> iterations=\"" + v + "\": expected a whole number"
-                + " in 1..10000");
+                + " in " + org.graspsim.core.Bounds.ITERATIONS.describe());
         return Optional.empty();
     }
 

@@ -209,15 +209,14 @@ public final class ScenarioRunner {
         }
         Set<String> named = new LinkedHashSet<>();
         scenario.expectations().forEach(x -> named.addAll(x.bodies()));
-        Optional<BodyProbe> probe = rig.bodies();
-        if (probe.isPresent()) {
+        Set<String> known = rig.worldBodies();
+        if (!known.isEmpty()) {
             for (Expectation x : scenario.expectations()) {
                 for (String b : x.bodies()) {
-                    if (!probe.get().bodies().contains(b)) {
+                    if (!known.contains(b)) {
                         problems.add(new Problem(x.where(), "<" + tag(x) + "> names body '" + b
                                 + "', which " + scenario.world().getFileName() + " does not"
-                                + " have; bodies: " + probe.get().bodies().stream().sorted()
-                                .toList()));
+                                + " have; bodies: " + known.stream().sorted().toList()));
                     }
                 }
             }

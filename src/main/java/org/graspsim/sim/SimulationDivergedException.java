@@ -19,15 +19,31 @@ public class SimulationDivergedException extends GraspsimException {
      * @param detail what was seen
      */
     public SimulationDivergedException(String body, double time, String detail) {
+        this("body", body, time, detail);
+    }
+
+    private SimulationDivergedException(String kind, String name, double time, String detail) {
         super(String.format(java.util.Locale.ROOT,
-                "simulation diverged at t = %.4f s: body '%s' %s; try a smaller timestep or more"
-                        + " solver iterations", time, body, detail));
-        this.body = body;
+                "simulation diverged at t = %.4f s: %s '%s' %s; try a smaller timestep or more"
+                        + " solver iterations", time, kind, name, detail));
+        this.body = name;
         this.time = time;
     }
 
     /**
-     * The body that diverged.
+     * The exception for a joint that blew up.
+     *
+     * @param joint the joint's full name
+     * @param time the simulated time, s
+     * @param detail what was seen: the quantity, its value and the bound
+     * @return the exception
+     */
+    public static SimulationDivergedException ofJoint(String joint, double time, String detail) {
+        return new SimulationDivergedException("joint", joint, time, detail);
+    }
+
+    /**
+     * The body (or joint) that diverged.
      *
      * @return its full name
      */

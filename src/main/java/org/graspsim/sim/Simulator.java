@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
+import org.graspsim.core.Bounds;
 import org.graspsim.core.Checks;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.physics.PhysicsBody;
@@ -19,16 +20,18 @@ import org.graspsim.world.AssembledWorld;
  * motors for the next step. Real-time pacing belongs to whoever calls {@code step}.
  *
  * <p>After every step the state is checked: a body whose state is not finite, or that left the
- * region |x|,|y|,|z| &lt; {@link #DIVERGENCE_BOUND} cm, stops the run with a
- * {@link SimulationDivergedException} naming it and the time.
+ * region |x|,|y|,|z| &lt; {@link #DIVERGENCE_BOUND} cm, or any other explosion
+ * {@link DivergenceGuard} sees, stops the run with a {@link SimulationDivergedException}
+ * naming the body or joint, the quantity and the time.
  */
 public final class Simulator {
-    /** Half the edge of the region bodies must stay in, cm (10 km). */
-    public static final double DIVERGENCE_BOUND = 1e6;
+    /** Half the edge of the region bodies must stay in by default, cm (10 km). */
+    public static final double DIVERGENCE_BOUND = Bounds.REGION;
 
     private final AssembledWorld world;
     private final PhysicsWorld physics;
     private final Map<StepPhase, List<StepListener>> listeners = new EnumMap<>(StepPhase.class);
+    private final DivergenceGuard guard;
     private double timestep;
     /** time and step count when the timestep last changed: time = base + (steps - n) * dt */
     private double baseTime;
@@ -47,6 +50,7 @@ public final class Simulator {
         this.physics = physics;
         this.timestep = Checks.positive(world.config().timestep(), "timestep");
         physics.setIterations(world.config().iterations());
+        this.guard = new DivergenceGuard(physics, world.config().divergence());
         for (StepPhase p : StepPhase.values()) {
             listeners.put(p, new ArrayList<>());
         }
@@ -85,6 +89,18 @@ public final class Simulator {
      * @return the number of internal steps run
      */
     public int step(double seconds) {
+        return step(seconds, () -> false);
+    }
+
+    /**
+     * Advances simulated time like {@link #step(double)} but ends early, after a whole step,
+     * when asked to (a run stopped by a signal); the time not run is dropped.
+     *
+     * @param seconds the time to advance, s (&ge; 0)
+     * @param stop asked after every step; true ends the call
+     * @return the number of internal steps run
+     */
+    public int step(double seconds, java.util.function.BooleanSupplier stop) {
         Checks.nonNegative(seconds, "seconds");
         pending += seconds;
         int n = 0;
@@ -93,6 +109,10 @@ public final class Simulator {
             singleStep();
             pending -= timestep;
             n++;
+            if (stop.getAsBoolean()) {
+                pending = 0;
+                break;
+            }
         }
         if (pending < 0) {
             pending = 0;
@@ -123,15 +143,16 @@ public final class Simulator {
     }
 
     private void checkDivergence() {
-        physics.findDiverged(DIVERGENCE_BOUND).ifPresent(this::diverged);
+        physics.findDiverged(world.config().divergence().region()).ifPresent(this::diverged);
+        guard.check(time());
     }
 
     private void diverged(PhysicsBody b) {
-        Vec3 p = b.pose().position();
+        Vec3 p = b.isFinite() ? b.pose().position() : new Vec3(Double.NaN, 0, 0);
         String detail = p.isFinite()
                 ? String.format(java.util.Locale.ROOT, "left the region |x|,|y|,|z| < %.0f cm"
                         + " (centre of mass at %.1f %.1f %.1f cm) or has a non-finite velocity",
-                        DIVERGENCE_BOUND, p.x(), p.y(), p.z())
+                        world.config().divergence().region(), p.x(), p.y(), p.z())
                 : "has a non-finite position (NaN or infinity)";
         throw new SimulationDivergedException(b.name(), time(), detail);
     }
@@ -139,13 +160,11 @@ public final class Simulator {
     /**
      * Changes the internal timestep; takes effect with the next step.
      *
-     * @param seconds s, in (0, 0.1]
+     * @param seconds s, in {@link Bounds#TIMESTEP}
+     * @throws org.graspsim.core.InputException when outside
      */
     public void setTimestep(double seconds) {
-        Checks.positive(seconds, "timestep");
-        if (seconds > 0.1) {
-            throw new IllegalArgumentException("timestep must be <= 0.1 s, was " + seconds);
-        }
+        Bounds.TIMESTEP.require(seconds, "timestep");
         baseTime = time();
         baseSteps = steps;
         timestep = seconds;
@@ -154,9 +173,11 @@ public final class Simulator {
     /**
      * Changes the solver iterations; takes effect with the next step.
      *
-     * @param n 1..1000
+     * @param n in {@link Bounds#ITERATIONS}
+     * @throws org.graspsim.core.InputException when outside
      */
     public void setIterations(int n) {
+        Bounds.ITERATIONS.require(n, "iterations");
         physics.setIterations(n);
     }
 

@@ -11,9 +11,10 @@ import org.graspsim.core.math.Vec3;
  * @param iterations constraint solver iterations per step (default 80)
  * @param camera the initial camera
  * @param colours display colour per prototype name (prototypes not named get a default)
+ * @param divergence what counts as the simulation blowing up
  */
-public record SimulationConfig(
-        Vec3 gravity, double timestep, int iterations, Camera camera, Map<String, Colour> colours) {
+public record SimulationConfig(Vec3 gravity, double timestep, int iterations, Camera camera,
+        Map<String, Colour> colours, DivergenceLimits divergence) {
     /** Default gravity, cm/s². */
     public static final Vec3 DEFAULT_GRAVITY = new Vec3(0, -981, 0);
     /** Default timestep, s. */
@@ -24,6 +25,21 @@ public record SimulationConfig(
     /** Copies the map. */
     public SimulationConfig {
         colours = Map.copyOf(colours);
+        java.util.Objects.requireNonNull(divergence, "divergence");
+    }
+
+    /**
+     * A configuration with the default divergence limits.
+     *
+     * @param gravity cm/s²
+     * @param timestep s
+     * @param iterations solver iterations
+     * @param camera the camera
+     * @param colours colours by prototype
+     */
+    public SimulationConfig(Vec3 gravity, double timestep, int iterations, Camera camera,
+            Map<String, Colour> colours) {
+        this(gravity, timestep, iterations, camera, colours, DivergenceLimits.DEFAULT);
     }
 
     /**

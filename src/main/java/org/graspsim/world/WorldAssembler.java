@@ -44,6 +44,9 @@ public final class WorldAssembler {
     private final Map<ConnectionSpec, Resolved> placedOn = new java.util.IdentityHashMap<>();
     /** the start position each base connection was placed with */
     private final Map<ConnectionSpec, Double> initials = new java.util.IdentityHashMap<>();
+    /** where each base connection's initial position was given (a pose entry or the connectTo) */
+    private final Map<ConnectionSpec, SourceLocation> initialWhere =
+            new java.util.IdentityHashMap<>();
     /** the world's {@code <pose>} by full joint name; entries are removed when used */
     private final Map<String, InitialPosition> pose = new LinkedHashMap<>();
 
@@ -193,6 +196,7 @@ public final class WorldAssembler {
      */
     private double initialPosition(Node owner, Node child, ConnectionSpec c) {
         InitialPosition p = pose.remove(jointName(owner, child, c, null));
+        initialWhere.put(c, p == null ? c.where() : p.where());
         return p == null ? c.initial() : p.value();
     }
 
@@ -432,9 +436,17 @@ public final class WorldAssembler {
                     + jointsByName.get(name).where + "); give this one another name=\"...\"");
             return;
         }
+        double initial = base ? initials.getOrDefault(c, c.initial()) : c.initial();
+        Optional<Limit> limit = p.limit().or(ch::limit);
+        if (limit.isPresent() && (initial < limit.get().lower() || initial > limit.get().upper())) {
+            error(initialWhere.getOrDefault(c, c.where()), "the initial position " + initial
+                    + (p.type() == JointType.HINGE ? " degrees" : " cm") + " of joint '" + name
+                    + "' is outside its limits " + limit.get().lower() + " .. "
+                    + limit.get().upper());
+            return;
+        }
         MutableJoint j = new MutableJoint(name, p.type(), pc.node.path, cc.node.path, pc.frame,
-                axis, p.limit().or(ch::limit), pc.decl.name(), cc.decl.name(),
-                base ? initials.getOrDefault(c, c.initial()) : c.initial(), c.where());
+                axis, limit, pc.decl.name(), cc.decl.name(), initial, c.where());
         joints.add(j);
         jointsByName.put(name, j);
         pc.node.jointAtConnector.put(pc.decl.name(), name);

@@ -252,7 +252,7 @@ final class DeviceFactory {
             return; // their own errors were reported
         }
         double setpoint = p.number("setpoint", source.value());
-        if (Double.isNaN(setpoint)) {
+        if (Double.isNaN(setpoint) || !setpointWithinLimits(d, p, source, setpoint)) {
             return;
         }
         PidController pid = new PidController(gains, settings);
@@ -264,6 +264,24 @@ final class DeviceFactory {
         ControllerBinding b = new ControllerBinding(d.name(), pid, source, target);
         controllers.put(d.name(), b);
         sensors.put(d.name(), b);
+    }
+
+    /** Refuses a set point beyond the limits of the joint whose angle or position is sensed. */
+    private static boolean setpointWithinLimits(DevicePlan d, Params p, LiveSensor source,
+            double setpoint) {
+        if (!(source instanceof JointSensor js) || d.spec().param("setpoint").isEmpty()
+                || js.quantity() == JointSensor.Quantity.VELOCITY) {
+            return true;
+        }
+        Optional<Limit> l = js.joint().plan().limit();
+        if (l.isPresent() && (setpoint < l.get().lower() || setpoint > l.get().upper())) {
+            p.error(d.spec().param("setpoint").get().where(), "<setpoint> " + setpoint
+                    + " of controller '" + d.spec().name() + "' is outside the limits "
+                    + l.get().lower() + " .. " + l.get().upper() + " of joint '"
+                    + js.joint().name() + "'");
+            return false;
+        }
+        return true;
     }
 
     private PidGains gains(DevicePlan d, Params p) {

@@ -54,6 +54,15 @@ public final class JointSensor implements LiveSensor {
         return joint;
     }
 
+    /**
+     * What the sensor measures.
+     *
+     * @return the quantity
+     */
+    public Quantity quantity() {
+        return quantity;
+    }
+
     @Override
     public void update(StepFrame frame) {
         conditioning.apply(read());

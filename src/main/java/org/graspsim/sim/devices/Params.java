@@ -90,6 +90,12 @@ final class Params {
             if (!Double.isFinite(v)) {
                 throw new NumberFormatException();
             }
+            if (!org.graspsim.core.Bounds.DEVICE_VALUE.contains(v)) {
+                error(p.where(), "<" + p.name() + "> of '" + spec.name() + "' is " + v
+                        + "; expected " + org.graspsim.core.Bounds.DEVICE_VALUE.describe()
+                        + " (larger values overflow the engine's floats)");
+                return Double.NaN;
+            }
             return v;
         } catch (NumberFormatException e) {
             error(p.where(), "<" + p.name() + "> of '" + spec.name() + "' must be a finite number,"

@@ -3,16 +3,14 @@ package org.graspsim.world.xml;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.Optional;
+import org.graspsim.core.Bounds;
 import org.graspsim.core.SourceLocation;
 import org.graspsim.core.math.Vec3;
+import org.graspsim.world.DivergenceLimits;
 import org.graspsim.world.SimulationConfig;
 
 /** Reads the {@code <config>} block (thesis 6.1.1). */
 final class ConfigReader {
-    /** The longest time step accepted, s. */
-    static final double MAX_TIMESTEP = 0.1;
-    /** The most solver iterations accepted. */
-    static final int MAX_ITERATIONS = 1000;
 
     private final Values values;
 
@@ -35,8 +33,8 @@ final class ConfigReader {
      * @return the configuration (with defaults where a value has a problem; they are reported)
      */
     Result read(XmlElement c) {
-        values.noRepeats(c, "gravity", "timestep", "iterations", "camera");
-        Vec3 gravity = values.single(c, "gravity").flatMap(values::vec3)
+        values.noRepeats(c, "gravity", "timestep", "iterations", "camera", "divergence");
+        Vec3 gravity = values.single(c, "gravity").flatMap(e -> values.vec3(e, Bounds.GRAVITY))
                 .orElse(SimulationConfig.DEFAULT_GRAVITY);
         double timestep = values.single(c, "timestep").flatMap(this::timestep)
                 .orElse(SimulationConfig.DEFAULT_TIMESTEP);
@@ -63,15 +61,17 @@ final class ConfigReader {
             refs.put(prototype.get(), at);
             colour(e).ifPresent(col -> colours.put(prototype.get(), col));
         }
-        return new Result(
-                new SimulationConfig(gravity, timestep, iterations, camera, colours), refs);
+        DivergenceLimits divergence = values.single(c, "divergence").map(this::divergence)
+                .orElse(DivergenceLimits.DEFAULT);
+        return new Result(new SimulationConfig(gravity, timestep, iterations, camera, colours,
+                divergence), refs);
     }
 
     private Optional<Double> timestep(XmlElement e) {
         Optional<Double> v = values.number(e);
-        if (v.isPresent() && !(v.get() > 0 && v.get() <= MAX_TIMESTEP)) {
+        if (v.isPresent() && !Bounds.TIMESTEP.contains(v.get())) {
             values.error(e.where(), "<timestep> is " + Values.format(v.get())
-                    + " s; it must be > 0 and <= " + MAX_TIMESTEP + " s (default "
+                    + " s; expected " + Bounds.TIMESTEP.describe() + " (default "
                     + SimulationConfig.DEFAULT_TIMESTEP + ")");
             return Optional.empty();
         }
@@ -80,19 +80,37 @@ final class ConfigReader {
 
     private Optional<Integer> iterations(XmlElement e) {
         Optional<Integer> v = values.integer(e);
-        if (v.isPresent() && (v.get() < 1 || v.get() > MAX_ITERATIONS)) {
-            values.error(e.where(), "<iterations> is " + v.get() + "; it must be 1.."
-                    + MAX_ITERATIONS + " (default " + SimulationConfig.DEFAULT_ITERATIONS + ")");
+        if (v.isPresent() && !Bounds.ITERATIONS.contains(v.get())) {
+            values.error(e.where(), "<iterations> is " + v.get() + "; expected "
+                    + Bounds.ITERATIONS.describe() + " (default "
+                    + SimulationConfig.DEFAULT_ITERATIONS + ")");
             return Optional.empty();
         }
         return v;
     }
 
+    private DivergenceLimits divergence(XmlElement e) {
+        DivergenceLimits d = DivergenceLimits.DEFAULT;
+        values.noRepeats(e, "region", "speed", "angularspeed", "hingeovershoot",
+                "sliderovershoot", "separation", "floordepth", "overlap");
+        return new DivergenceLimits(setting(e, "region", d.region()),
+                setting(e, "speed", d.speed()), setting(e, "angularspeed", d.angularSpeed()),
+                setting(e, "hingeovershoot", d.hingeOvershoot()),
+                setting(e, "sliderovershoot", d.sliderOvershoot()),
+                setting(e, "separation", d.separation()), setting(e, "floordepth", d.floorDepth()),
+                setting(e, "overlap", d.overlap()));
+    }
+
+    private double setting(XmlElement parent, String name, double dflt) {
+        return values.single(parent, name)
+                .flatMap(e -> values.number(e, Bounds.DIVERGENCE_SETTING)).orElse(dflt);
+    }
+
     private SimulationConfig.Camera camera(XmlElement e) {
         values.noRepeats(e, "position", "target");
-        Vec3 position = values.single(e, "position").flatMap(values::vec3)
+        Vec3 position = values.single(e, "position").flatMap(values::position)
                 .orElse(SimulationConfig.Camera.DEFAULT.position());
-        Vec3 target = values.single(e, "target").flatMap(values::vec3)
+        Vec3 target = values.single(e, "target").flatMap(values::position)
                 .orElse(SimulationConfig.Camera.DEFAULT.target());
         return new SimulationConfig.Camera(position, target);
     }

@@ -1,6 +1,7 @@
 package org.graspsim.world.xml;
 
 import java.util.Optional;
+import org.graspsim.core.Bounds;
 import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
@@ -81,7 +82,7 @@ final class ConnectorReader {
             ok = false;
         }
         Optional<JointType> type = type(c);
-        Vec3 position = values.single(c, "position").flatMap(values::vec3).orElse(Vec3.ZERO);
+        Vec3 position = values.single(c, "position").flatMap(values::position).orElse(Vec3.ZERO);
         Quat rotation =
                 values.single(c, "rotationaxis").flatMap(values::rotation).orElse(Quat.IDENTITY);
         Optional<Vec3> axis = axis(c);
@@ -149,6 +150,12 @@ final class ConnectorReader {
                 && (v[0] < -MAX_HINGE_LIMIT || v[1] > MAX_HINGE_LIMIT)) {
             values.error(l.where(), "hinge <limit> " + lower + " " + upper
                     + " is outside [-360, 360] degrees");
+            return Optional.empty();
+        }
+        if (type.orElse(null) == JointType.SLIDER && !(Bounds.COORDINATE.contains(v[0])
+                && Bounds.COORDINATE.contains(v[1]))) {
+            values.error(l.where(), "slider <limit> " + lower + " " + upper
+                    + " is outside " + Bounds.COORDINATE.describe());
             return Optional.empty();
         }
         return Optional.of(new Limit(v[0], v[1]));

@@ -7,6 +7,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
+import org.graspsim.core.Bounds;
 import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
@@ -63,7 +64,7 @@ final class GeometryReader {
             default -> mesh(g);
         };
         Optional<Double> mass = mass(g, staticBody);
-        Vec3 position = values.single(g, "position").flatMap(values::vec3).orElse(Vec3.ZERO);
+        Vec3 position = values.single(g, "position").flatMap(values::position).orElse(Vec3.ZERO);
         Quat rotation =
                 values.single(g, "rotationaxis").flatMap(values::rotation).orElse(Quat.IDENTITY);
         if (!ok || shape.isEmpty() || mass.isEmpty()) {
@@ -98,7 +99,7 @@ final class GeometryReader {
                     + " geometry needs <" + child + "> (" + what + ")");
             return Optional.empty();
         }
-        return values.number(e.get());
+        return values.number(e.get(), Bounds.LENGTH);
     }
 
     private Optional<Double> positive(XmlElement g, String child) {
@@ -118,7 +119,7 @@ final class GeometryReader {
                     + " cm, each > 0)");
             return Optional.empty();
         }
-        Optional<Vec3> size = values.vec3(e.get());
+        Optional<Vec3> size = values.vec3(e.get(), Bounds.LENGTH);
         if (size.isPresent() && !(size.get().x() > 0 && size.get().y() > 0 && size.get().z() > 0)) {
             values.error(e.get().where(), "<size> is " + size.get()
                     + "; each edge length must be > 0 (cm)");
@@ -156,14 +157,15 @@ final class GeometryReader {
         Optional<XmlElement> scaleElement = values.single(g, "scale");
         Optional<Vec3> scale = scaleElement.isEmpty() ? Optional.of(new Vec3(1, 1, 1))
                 : values.vec3(scaleElement.get());
-        if (scale.isPresent()
-                && (scale.get().x() == 0 || scale.get().y() == 0 || scale.get().z() == 0)) {
+        if (scale.isPresent() && !(Bounds.SCALE.contains(Math.abs(scale.get().x()))
+                && Bounds.SCALE.contains(Math.abs(scale.get().y()))
+                && Bounds.SCALE.contains(Math.abs(scale.get().z())))) {
             values.error(scaleElement.orElseThrow().where(), "<scale> is " + scale.get()
-                    + "; no factor may be 0");
+                    + "; each factor's magnitude must be " + Bounds.SCALE.describe());
             scale = Optional.empty();
         }
         Optional<XmlElement> comElement = values.single(g, "com");
-        Optional<Vec3> com = comElement.flatMap(values::vec3);
+        Optional<Vec3> com = comElement.flatMap(values::position);
         boolean comOk = comElement.isEmpty() || com.isPresent();
         Shape.Collision collision = collision(g);
         if (file.isEmpty() || scale.isEmpty() || !comOk || collision == null) {
@@ -224,9 +226,11 @@ final class GeometryReader {
             return Optional.empty();
         }
         Optional<Double> mass = values.number(e.get());
-        if (mass.isPresent() && !(mass.get() > 0 || staticBody && mass.get() == 0)) {
+        if (mass.isPresent() && !(Bounds.MASS.contains(mass.get())
+                || staticBody && mass.get() == 0)) {
             values.error(e.get().where(), "<mass> is " + Values.format(mass.get())
-                    + "; it must be > 0 (g)");
+                    + " g; expected " + Bounds.MASS.describe()
+                    + " (outside it the engine cannot represent the body)");
             return Optional.empty();
         }
         return mass;

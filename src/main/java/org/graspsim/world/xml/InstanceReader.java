@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import org.graspsim.core.Bounds;
 import org.graspsim.core.SourceLocation;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
@@ -47,12 +48,13 @@ final class InstanceReader {
         ok &= i.attribute("static").isEmpty() || isStatic.isPresent();
         Optional<XmlElement> positionElement = values.single(i, "position");
         Optional<XmlElement> rotationElement = values.single(i, "rotationaxis");
-        Optional<Vec3> position = positionElement.flatMap(values::vec3);
+        Optional<Vec3> position = positionElement.flatMap(values::position);
         Optional<Quat> rotation = rotationElement.flatMap(values::rotation);
         ok &= positionElement.isEmpty() == position.isEmpty()
                 && rotationElement.isEmpty() == rotation.isEmpty();
         List<ConnectionSpec> connections = new ArrayList<>();
         for (XmlElement c : i.children("connectTo")) {
+            ok &= initialOk(c);
             connections.add(connection(c));
         }
         Optional<ConnectionSpec> base =
@@ -83,7 +85,31 @@ final class InstanceReader {
                 c.attribute("connector").map(String::strip),
                 c.attribute("childconnector").map(String::strip),
                 jointName,
-                c.attribute("initial").map(String::strip).map(Double::parseDouble).orElse(0.0),
+                c.attribute("initial").flatMap(InstanceReader::parse).orElse(0.0),
                 c.where());
+    }
+
+    /** Reports an {@code initial} that is not a number in {@link Bounds#ANGLE}. */
+    private boolean initialOk(XmlElement c) {
+        Optional<String> raw = c.attribute("initial").map(String::strip);
+        if (raw.isEmpty()) {
+            return true;
+        }
+        Optional<Double> v = parse(raw.get());
+        if (v.isEmpty() || !Bounds.ANGLE.contains(v.get())) {
+            values.error(c.attributeWhere("initial"), "<connectTo> initial=\"" + raw.get()
+                    + "\"; expected a finite joint position, degrees for a hinge or cm for a"
+                    + " slider, in " + Bounds.ANGLE.min() + " .. " + Bounds.ANGLE.max());
+            return false;
+        }
+        return true;
+    }
+
+    private static Optional<Double> parse(String text) {
+        try {
+            return Optional.of(Double.parseDouble(text.strip())).filter(Double::isFinite);
+        } catch (NumberFormatException e) {
+            return Optional.empty();
+        }
     }
 }

@@ -6,6 +6,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import org.graspsim.core.Bounds;
 import org.graspsim.core.SourceLocation;
 import org.graspsim.world.ConnectorSpec;
 import org.graspsim.world.DeviceSpec;
@@ -92,9 +93,9 @@ final class PrototypeReader {
         values.noRepeats(p, "friction", "restitution");
         double friction = values.single(p, "friction").flatMap(e -> {
             Optional<Double> v = values.number(e);
-            if (v.isPresent() && !(v.get() >= 0)) {
+            if (v.isPresent() && !Bounds.FRICTION.contains(v.get())) {
                 values.error(e.where(), "<friction> is " + Values.format(v.get())
-                        + "; it must be >= 0 (default 0.5)");
+                        + "; expected " + Bounds.FRICTION.describe() + " (default 0.5)");
                 return Optional.empty();
             }
             sink.ok &= v.isPresent();

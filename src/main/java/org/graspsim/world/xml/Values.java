@@ -3,6 +3,7 @@ package org.graspsim.world.xml;
 import java.util.List;
 import java.util.Optional;
 import java.util.regex.Pattern;
+import org.graspsim.core.Bounds;
 import org.graspsim.core.SourceLocation;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
@@ -109,6 +110,46 @@ final class Values {
     }
 
     /**
+     * A finite number within a range ({@link Bounds}).
+     *
+     * @param e the element whose text it is
+     * @param range the valid range
+     * @return the number, or empty after reporting
+     */
+    Optional<Double> number(XmlElement e, Bounds.Range range) {
+        return number(e).filter(v -> inRange(e, v, range));
+    }
+
+    /**
+     * Three finite numbers "x y z", each within a range ({@link Bounds}).
+     *
+     * @param e the element whose text it is
+     * @param range the valid range of each component
+     * @return the vector, or empty after reporting
+     */
+    Optional<Vec3> vec3(XmlElement e, Bounds.Range range) {
+        return vec3(e).filter(v -> inRange(e, v.x(), range) && inRange(e, v.y(), range)
+                && inRange(e, v.z(), range));
+    }
+
+    /**
+     * A position "x y z" in cm, each coordinate within {@link Bounds#COORDINATE}.
+     *
+     * @param e the element
+     * @return the position, or empty after reporting
+     */
+    Optional<Vec3> position(XmlElement e) {
+        return vec3(e, Bounds.COORDINATE);
+    }
+
+    /** Reports a value outside a range at the element; true when in range. */
+    boolean inRange(XmlElement e, double v, Bounds.Range range) {
+        Optional<String> p = range.problem(v, "<" + e.name() + "> value");
+        p.ifPresent(m -> valueError(e, m));
+        return p.isEmpty();
+    }
+
+    /**
      * A rotation "ax ay az degrees" with a non-zero axis.
      *
      * @param e the element whose text it is
@@ -120,7 +161,10 @@ final class Values {
             return Optional.empty();
         }
         Vec3 axis = new Vec3(v[0], v[1], v[2]);
-        if (!(axis.length() > 1e-12)) {
+        if (!inRange(e, v[3], Bounds.ANGLE)) {
+            return Optional.empty();
+        }
+        if (!(axis.length() > 1e-12) || !Double.isFinite(axis.length())) {
             valueError(e, "<" + e.name() + "> axis " + axis + " is zero; give a non-zero axis"
                     + " and an angle in degrees, e.g. \"1 0 0 45\"");
             return Optional.empty();

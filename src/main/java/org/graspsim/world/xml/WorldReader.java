@@ -15,6 +15,7 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.OptionalDouble;
 import java.util.Set;
+import org.graspsim.core.Bounds;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.SourceLocation;
 import org.graspsim.world.InitialPosition;
@@ -108,13 +109,16 @@ public final class WorldReader {
     private void pose(XmlElement p, Map<String, InitialPosition> pose) {
         for (XmlElement j : p.children("joint")) {
             Optional<String> name = j.attribute("name").map(String::strip);
-            Optional<Double> value = j.attribute("initial").flatMap(WorldReader::finite);
+            Optional<Double> value = j.attribute("initial").flatMap(WorldReader::finite)
+                    .filter(Bounds.ANGLE::contains);
             Optional<String> targetText = j.attribute("target");
-            Optional<Double> target = targetText.flatMap(WorldReader::finite);
+            Optional<Double> target = targetText.flatMap(WorldReader::finite)
+                    .filter(Bounds.ANGLE::contains);
             if (name.isEmpty() || name.get().isEmpty() || value.isEmpty()) {
                 if (!j.schemaInvalid()) {
                     values.error(j.where(), "<joint> in <pose> needs name=\"full/joint/name\""
-                            + " and a finite initial=\"degrees or cm\"");
+                            + " and a finite initial=\"degrees or cm\" in "
+                            + Bounds.ANGLE.min() + " .. " + Bounds.ANGLE.max());
                 }
                 continue;
             }
@@ -122,7 +126,8 @@ public final class WorldReader {
                 if (!j.schemaInvalid()) {
                     values.error(j.attributeWhere("target"), "target=\"" + targetText.get()
                             + "\" of joint '" + name.get() + "' must be a finite number"
-                            + " (degrees or cm)");
+                            + " (degrees or cm) in " + Bounds.ANGLE.min() + " .. "
+                            + Bounds.ANGLE.max());
                 }
                 continue;
             }

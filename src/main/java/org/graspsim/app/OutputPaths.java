@@ -1,0 +1,65 @@
+package org.graspsim.app;
+
+import java.io.IOException;
+import java.nio.channels.FileChannel;
+import java.nio.file.Files;
+import java.nio.file.InvalidPathException;
+import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
+import org.graspsim.core.InputException;
+
+/**
+ * Checks an output file named on the command line before any work starts, so that a run does
+ * not simulate for minutes and then fail to write: the path must not be a folder, its folder
+ * must exist, and the file must be creatable and writable there.
+ */
+final class OutputPaths {
+    private OutputPaths() {}
+
+    /**
+     * Checks an output path (null: nothing to check).
+     *
+     * @param file the path given
+     * @param option the option that named it, e.g. {@code --report}
+     * @throws InputException naming the option, the path and what is wrong
+     */
+    static void check(Path file, String option) {
+        if (file == null) {
+            return;
+        }
+        Path abs;
+        try {
+            abs = file.toAbsolutePath();
+        } catch (InvalidPathException | java.io.IOError e) {
+            throw new InputException(option + " " + file + ": not a valid path");
+        }
+        if (Files.isDirectory(abs)) {
+            throw new InputException(option + " " + file + " is a folder; give a file name"
+                    + " (e.g. " + file.resolve("out.xml") + ")");
+        }
+        Path parent = abs.getParent();
+        if (parent == null || !Files.isDirectory(parent)) {
+            throw new InputException(option + " " + file + ": the folder " + parent
+                    + (parent != null && Files.exists(parent) ? " is not a folder"
+                            : " does not exist; create it first"));
+        }
+        if (Files.exists(abs) && !Files.isRegularFile(abs)) {
+            return; // a device or pipe (/dev/stdout): a write error is reported when it happens
+        }
+        boolean existed = Files.exists(abs);
+        try (FileChannel c = FileChannel.open(abs, StandardOpenOption.CREATE,
+                StandardOpenOption.WRITE)) {
+            c.force(false);
+        } catch (IOException | SecurityException e) {
+            throw new InputException(option + " " + file + ": cannot write there ("
+                    + e.getMessage() + ")");
+        }
+        if (!existed) {
+            try {
+                Files.deleteIfExists(abs);
+            } catch (IOException e) {
+                // the probe file stays; the output overwrites it
+            }
+        }
+    }
+}
