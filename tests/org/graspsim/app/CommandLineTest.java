@@ -141,16 +141,17 @@ class CommandLineTest {
         assertEquals(2, run("run", w.toString()).code(), "--duration is required");
         Result bad = run("run", w.toString(), "--duration", "1", "--timestep", "-1");
         assertEquals(2, bad.code());
-        assertTrue(bad.err().contains("--timestep must be in (0, 0.1]"), bad.err());
+        assertTrue(bad.err().contains("--timestep is -1 s; expected 1e-05 .. 0.1 s"), bad.err());
         assertEquals(2, run("frobnicate").code());
     }
 
     @Test
     void divergenceIsReportedWithBodyAndTime() throws IOException {
-        // a huge timestep and a stiff contact stack blow up? Use gravity strong enough instead
+        // the strongest gravity accepted accelerates a free ball past the highest speed a
+        // grasp produces (5000 cm/s) within 0.05 s
         Path w = write("w.xml", """
                 <world>
-                  <config><gravity>0 -1e12 0</gravity></config>
+                  <config><gravity>0 -1e5 0</gravity></config>
                   <prototype name="ball">
                     <geometry type="sphere"><radius>1</radius><mass>10</mass></geometry>
                   </prototype>
@@ -160,7 +161,8 @@ class CommandLineTest {
         Result r = run("run", w.toString(), "--duration", "1");
         assertEquals(2, r.code(), r.out() + r.err());
         assertTrue(r.err().contains("simulation diverged at t = 0.0"), r.err());
-        assertTrue(r.err().contains("body 'ball'"), r.err());
+        assertTrue(r.err().contains("body 'ball' moves at"), r.err());
+        assertTrue(r.err().contains("faster than the divergence limit of 5000 cm/s"), r.err());
     }
 
     @Test

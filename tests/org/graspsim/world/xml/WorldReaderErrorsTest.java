@@ -165,7 +165,7 @@ class WorldReaderErrorsTest {
                 %s
                 </world>
                 """.formatted(CUBE));
-        at(p, 3, "<timestep> is 0 s; it must be > 0 and <= 0.1 s");
+        at(p, 3, "<timestep> is 0 s; expected 1e-05 .. 0.1 s");
         at(p, 4, "<iterations> is 5000; it must be 1..1000");
         at(p, 5, "red, green and blue must each be 0..1");
         at(p, 5, "<colour> for unknown prototype 'cbe' (known: cube)");

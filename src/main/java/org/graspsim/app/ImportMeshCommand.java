@@ -73,7 +73,7 @@ final class ImportMeshCommand implements Callable<Integer> {
             throw new org.graspsim.core.InputException(input + ": no such file or folder");
         }
         if (!Files.isDirectory(input)) {
-            OutputPaths.check(out, "--out");
+            OutputPaths.check(out, "--out", true);
         } else if (Files.exists(out) && !Files.isDirectory(out)) {
             throw new org.graspsim.core.InputException("--out " + out + " is a file; importing"
                     + " the folder " + input + " needs --out DIR (a folder)");

@@ -24,6 +24,17 @@ final class OutputPaths {
      * @throws InputException naming the option, the path and what is wrong
      */
     static void check(Path file, String option) {
+        check(file, option, false);
+    }
+
+    /**
+     * Checks an output path, optionally creating its missing folders.
+     *
+     * @param file the path given (null: nothing to check)
+     * @param option the option that named it
+     * @param createFolders whether missing parent folders are created (import-mesh)
+     */
+    static void check(Path file, String option, boolean createFolders) {
         if (file == null) {
             return;
         }
@@ -38,6 +49,14 @@ final class OutputPaths {
                     + " (e.g. " + file.resolve("out.xml") + ")");
         }
         Path parent = abs.getParent();
+        if (createFolders && parent != null && !Files.exists(parent)) {
+            try {
+                Files.createDirectories(parent);
+            } catch (IOException | SecurityException e) {
+                throw new InputException(option + " " + file + ": cannot create the folder "
+                        + parent + " (" + e.getMessage() + ")");
+            }
+        }
         if (parent == null || !Files.isDirectory(parent)) {
             throw new InputException(option + " " + file + ": the folder " + parent
                     + (parent != null && Files.exists(parent) ? " is not a folder"

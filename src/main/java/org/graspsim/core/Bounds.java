@@ -124,7 +124,13 @@ public final class Bounds {
     /** The range of each divergence setting in {@code <config><divergence>}. */
     public static final Range DIVERGENCE_SETTING = new Range(1e-6, 1e9, "");
 
-    static String fmt(double v) {
+    /**
+     * Formats a bound or a value for a message: whole numbers as such, others in 6 digits.
+     *
+     * @param v the number
+     * @return e.g. {@code 1000}, {@code 1e-05}, {@code 0.001}
+     */
+    public static String fmt(double v) {
         if (v == Math.rint(v) && Math.abs(v) < 1e7) {
             return String.valueOf((long) v);
         }

@@ -18,6 +18,7 @@ import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
 import javax.xml.stream.XMLStreamWriter;
+import org.graspsim.core.Bounds;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.SafeXml;
 import org.graspsim.core.SourceLocation;
@@ -140,6 +141,12 @@ public final class StateFile {
                 x.writeAttribute("mi", Double.toString(j.motorImpulse()));
                 x.writeAttribute("kinematic", Double.toString(j.kinematicPosition()));
             }
+            for (Map.Entry<String, String> e : s.structure().entrySet()) {
+                line();
+                x.writeEmptyElement("part");
+                x.writeAttribute("name", e.getKey());
+                x.writeAttribute("is", e.getValue());
+            }
             devices("sensor", s.sensors());
             devices("actuator", s.actuators());
             devices("coupling", s.couplings());
@@ -206,6 +213,9 @@ public final class StateFile {
         private final List<PhysicsState.Joint> joints = new ArrayList<>();
         private final List<PhysicsState.Manifold> manifolds = new ArrayList<>();
         private final Map<String, Map<String, double[]>> devices = new LinkedHashMap<>();
+        private final Map<String, String> structure = new LinkedHashMap<>();
+        private final java.util.Set<String> bodyNames = new java.util.HashSet<>();
+        private final java.util.Set<String> jointNames = new java.util.HashSet<>();
 
         Reader(Path file, XMLStreamReader x) {
             this.file = file;
@@ -228,15 +238,14 @@ public final class StateFile {
             world = attr("world");
             while (next()) {
                 switch (x.getLocalName()) {
-                    case "simulator" -> {
-                        clock = new Simulator.Clock(dbl("timestep"), dbl("basetime"),
-                                lng("basesteps"), lng("steps"), dbl("pending"));
-                        iterations = (int) lng("iterations");
-                    }
+                    case "simulator" -> simulator();
                     case "body" -> body();
-                    case "joint" -> joints.add(new PhysicsState.Joint(attr("name"), dbl("value"),
-                            dbl("lower"), dbl("upper"), Boolean.parseBoolean(attr("motor")),
-                            dbl("mv"), dbl("mi"), dbl("kinematic")));
+                    case "joint" -> joint();
+                    case "part" -> {
+                        if (structure.put(attr("name"), attr("is")) != null) {
+                            throw error("<part name=\"" + attr("name") + "\"> appears twice");
+                        }
+                    }
                     case "device" -> device();
                     case "manifold" -> manifold();
                     default -> throw error("unexpected <" + x.getLocalName() + "> in <state>");
@@ -245,9 +254,84 @@ public final class StateFile {
             if (clock == null) {
                 throw error("the state lacks <simulator>");
             }
-            return new StateSnapshot(world, clock, iterations,
-                    new PhysicsState(bodies, joints, manifolds), devices.get("sensor"),
-                    devices.get("actuator"), devices.get("coupling"));
+            try {
+                return new StateSnapshot(world, clock, iterations,
+                        new PhysicsState(bodies, joints, manifolds), devices.get("sensor"),
+                        devices.get("actuator"), devices.get("coupling"), structure);
+            } catch (IllegalArgumentException e) {
+                throw error("an inconsistent state: " + e.getMessage());
+            }
+        }
+
+        private void simulator() {
+            if (clock != null) {
+                throw error("<simulator> appears twice");
+            }
+            double timestep = ranged("timestep", Bounds.TIMESTEP);
+            double baseTime = ranged("basetime", Bounds.TIME);
+            long baseSteps = (long) ranged("basesteps", Bounds.STEPS);
+            long steps = (long) ranged("steps", Bounds.STEPS);
+            if (baseSteps > steps) {
+                throw error("<simulator> basesteps=\"" + baseSteps + "\" is more than steps=\""
+                        + steps + "\"; basesteps counts the steps before the last change of"
+                        + " timestep, so it is at most steps");
+            }
+            double pending = ranged("pending", new Bounds.Range(0, timestep, "s"));
+            iterations = (int) ranged("iterations", Bounds.ITERATIONS);
+            clock = new Simulator.Clock(timestep, baseTime, baseSteps, steps, pending);
+            if (!Bounds.TIME.contains(clock.baseTime() + (steps - baseSteps) * timestep)) {
+                throw error("<simulator> gives a time beyond " + Bounds.TIME.describe());
+            }
+        }
+
+        private void joint() {
+            String name = attr("name");
+            if (!jointNames.add(name)) {
+                throw error("joint '" + name + "' appears twice");
+            }
+            double value = ranged("value", Bounds.ANGLE);
+            double lower = limit("lower");
+            double upper = limit("upper");
+            if (lower > upper) {
+                throw error("joint '" + name + "': lower=\"" + lower + "\" is above upper=\""
+                        + upper + "\"");
+            }
+            String motor = attr("motor");
+            if (!motor.equals("true") && !motor.equals("false")) {
+                throw error("motor=\"" + motor + "\"; expected true or false");
+            }
+            joints.add(new PhysicsState.Joint(name, value, lower, upper,
+                    Boolean.parseBoolean(motor), ranged("mv", Bounds.DEVICE_VALUE),
+                    ranged("mi", Bounds.DEVICE_VALUE), ranged("kinematic", Bounds.ANGLE)));
+        }
+
+        /** A hinge limit in rad within one turn either way, or NaN for none. */
+        private double limit(String name) {
+            double v = dbl(name);
+            if (Double.isNaN(v)) {
+                return v;
+            }
+            return ranged(name, new Bounds.Range(-2 * Math.PI, 2 * Math.PI, "rad"));
+        }
+
+        /** A number attribute within a range. */
+        private double ranged(String name, Bounds.Range range) {
+            double v = dbl(name);
+            range.problem(v, "<" + x.getLocalName() + "> " + name).ifPresent(m -> {
+                throw error(m);
+            });
+            return v;
+        }
+
+        /** Requires finite floats, each within a magnitude. */
+        private float[] finite(String name, float[] f, double magnitude) {
+            for (float v : f) {
+                if (!(Math.abs(v) <= magnitude)) {
+                    throw error(name + "=\"" + attr(name) + "\" has " + v + "; expected finite"
+                            + " numbers within ±" + Bounds.fmt(magnitude));
+                }
+            }
+            return f;
         }
 
         /** Moves to the next start element at any depth; false at the document's end. */
@@ -262,12 +346,16 @@ public final class StateFile {
 
         private void body() throws XMLStreamException {
             String name = attr("name");
-            float[] t = floats("t", PhysicsState.TRANSFORM_FLOATS);
-            float[] it = floats("it", PhysicsState.TRANSFORM_FLOATS);
-            float[] v = floats("v", 6);
-            float[] iv = floats("iv", 6);
-            int activation = (int) lng("activation");
-            float deactivation = floats("deactivation", 1)[0];
+            if (!bodyNames.add(name)) {
+                throw error("body '" + name + "' appears twice");
+            }
+            float[] t = transform("t");
+            float[] it = transform("it");
+            float[] v = finite("v", floats("v", 6), Bounds.STATE_SPEED.max());
+            float[] iv = finite("iv", floats("iv", 6), Bounds.STATE_SPEED.max());
+            int activation = (int) ranged("activation", new Bounds.Range(1, 5, ""));
+            float deactivation = finite("deactivation", floats("deactivation", 1),
+                    Bounds.TIME.max())[0];
             List<float[]> torques = new ArrayList<>();
             while (x.hasNext()) {
                 int ev = x.next();
@@ -278,12 +366,26 @@ public final class StateFile {
                     if (!x.getLocalName().equals("torque")) {
                         throw error("unexpected <" + x.getLocalName() + "> in <body>");
                     }
-                    torques.add(floats("v", 3));
+                    torques.add(finite("v", floats("v", 3), Bounds.DEVICE_VALUE.max()));
                     x.next(); // its end
                 }
             }
             bodies.add(new PhysicsState.Body(name, t, it, v, iv, torques, activation,
                     deactivation));
+        }
+
+        /** A transform: a rotation matrix's 9 entries (each within ±1) and an origin in cm. */
+        private float[] transform(String name) {
+            float[] t = floats(name, PhysicsState.TRANSFORM_FLOATS);
+            for (int i = 0; i < t.length; i++) {
+                double bound = i < 9 ? 1.001 : Bounds.REGION;
+                if (!(Math.abs(t[i]) <= bound)) {
+                    throw error(name + "=\"" + attr(name) + "\" has " + t[i] + " at position "
+                            + (i + 1) + "; expected a rotation matrix (entries within ±1) and"
+                            + " an origin within ±" + Bounds.fmt(Bounds.REGION) + " cm");
+                }
+            }
+            return t;
         }
 
         private void device() {
@@ -297,6 +399,10 @@ public final class StateFile {
             double[] d = new double[parts.length];
             for (int i = 0; i < d.length; i++) {
                 d[i] = parseDouble(parts[i]);
+                if (!Double.isFinite(d[i])) {
+                    throw error(kind + " '" + attr("name") + "': state value " + (i + 1) + " is "
+                            + d[i] + "; expected finite numbers");
+                }
             }
             if (m.put(attr("name"), d) != null) {
                 throw error(kind + " '" + attr("name") + "' appears twice");
@@ -317,7 +423,8 @@ public final class StateFile {
                     if (!x.getLocalName().equals("point")) {
                         throw error("unexpected <" + x.getLocalName() + "> in <manifold>");
                     }
-                    float[] f = floats("f", PhysicsState.POINT_FLOATS);
+                    float[] f = finite("f", floats("f", PhysicsState.POINT_FLOATS),
+                            Bounds.STATE_SPEED.max() * 1e3);
                     String[] parts = attr("i").trim().split(" ");
                     if (parts.length != PhysicsState.POINT_INTS) {
                         throw error("a <point> has " + PhysicsState.POINT_INTS + " ints, found '"

@@ -30,12 +30,32 @@ import org.graspsim.sim.devices.SimulatedWorld;
  * @param sensors sensor states by full name (controllers included, couplings not)
  * @param actuators actuator states by full name
  * @param couplings coupling states by full name
+ * @param structure the world's structure ("body NAME" / "joint NAME" to its shapes, masses,
+ *     types and limits), empty when unknown (older state files)
  */
 public record StateSnapshot(String world, Simulator.Clock clock, int iterations,
         PhysicsState physics, Map<String, double[]> sensors, Map<String, double[]> actuators,
-        Map<String, double[]> couplings) {
+        Map<String, double[]> couplings, Map<String, String> structure) {
+    /**
+     * A snapshot without the world's structure.
+     *
+     * @param world the world file
+     * @param clock the clock
+     * @param iterations solver iterations
+     * @param physics the physics state
+     * @param sensors sensor states
+     * @param actuators actuator states
+     * @param couplings coupling states
+     */
+    public StateSnapshot(String world, Simulator.Clock clock, int iterations,
+            PhysicsState physics, Map<String, double[]> sensors, Map<String, double[]> actuators,
+            Map<String, double[]> couplings) {
+        this(world, clock, iterations, physics, sensors, actuators, couplings, Map.of());
+    }
+
     /** Copies the maps, keeping their order. */
     public StateSnapshot {
+        structure = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(structure));
         sensors = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(sensors));
         actuators = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(actuators));
         couplings = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(couplings));
@@ -66,7 +86,8 @@ public record StateSnapshot(String world, Simulator.Clock clock, int iterations,
             couplings.put(c.name(), c.state());
         }
         return new StateSnapshot(worldName, sim.clock(), sim.iterations(),
-                w.physics().captureState(), sensors, actuators, couplings);
+                w.physics().captureState(), sensors, actuators, couplings,
+                WorldStructure.of(w.physics()));
     }
 
     /**
@@ -101,6 +122,17 @@ public record StateSnapshot(String world, Simulator.Clock clock, int iterations,
         compareNames("joint", w.physics().joints().keySet(),
                 physics.joints().stream().map(PhysicsState.Joint::name).toList(), source,
                 problems);
+        if (!structure.isEmpty()) {
+            Map<String, String> here = WorldStructure.of(w.physics());
+            structure.forEach((part, was) -> {
+                String is = here.get(part);
+                if (is != null && !is.equals(was)) {
+                    problems.add(new Problem(SourceLocation.of(source), part + " differs: the"
+                            + " snapshot was saved from a world where it is '" + was + "'; in"
+                            + " this world it is '" + is + "'"));
+                }
+            });
+        }
         if (!problems.isEmpty()) {
             throw new InputFileException(problems);
         }

@@ -26,7 +26,9 @@ import org.graspsim.world.Shape;
  *       apart (a link torn off);
  *   <li>a dynamic body's centre of mass, after being above the top face of a static box whose
  *       faces point up (a floor, a table top) and within its footprint, is more than
- *       {@code floorDepth} cm below that face while still within the footprint: it fell through.
+ *       {@code floorDepth} cm below that face while still within the footprint: it fell through;
+ *       and a dynamic body that started above the lowest such box's top is never more than
+ *       {@code floorDepth} below it, anywhere (nothing falls below the world's floor).
  * </ul>
  * It reads only the bodies' and joints' public state, so it is the same for every engine.
  */
@@ -38,6 +40,9 @@ final class DivergenceGuard {
     /** above[b][f]: dynamic body b was last seen above floor f, within its footprint */
     private final boolean[][] above;
     private final DivergenceLimits limits;
+    /** the static floor with the lowest top, or null; and which bodies started above it */
+    private final Floor lowest;
+    private final boolean[] startedAboveLowest;
 
     /** An upward-facing static box: its pose, its half extents, which local axis is up. */
     private record Floor(String body, Pose pose, Vec3 half, int up) {
@@ -68,12 +73,16 @@ final class DivergenceGuard {
             }
         }
         above = new boolean[dynamic.size()][floors.size()];
+        lowest = floors.stream().min(java.util.Comparator.comparingDouble(Floor::top))
+                .orElse(null);
+        startedAboveLowest = new boolean[dynamic.size()];
         for (int i = 0; i < dynamic.size(); i++) {
             PhysicsBody b = dynamic.get(i);
             if (!b.isFinite()) {
                 continue;
             }
             Vec3 p = b.pose().position();
+            startedAboveLowest[i] = lowest != null && p.y() >= lowest.top();
             for (int f = 0; f < floors.size(); f++) {
                 above[i][f] = floors.get(f).covers(p) && p.y() >= floors.get(f).top();
             }
@@ -132,6 +141,14 @@ final class DivergenceGuard {
                     "spins at %.4g rad/s, faster than the divergence limit of %.4g rad/s"
                             + " (<config><divergence><angularspeed>)", spin,
                     limits.angularSpeed()));
+        }
+        if (startedAboveLowest[i] && p.y() < lowest.top() - limits.floorDepth()) {
+            throw new SimulationDivergedException(b.name(), time, String.format(Locale.ROOT,
+                    "is below the lowest floor, static '%s': its centre of mass is %.3g cm below"
+                            + " that body's top face (y = %.4g cm), which it started above; more"
+                            + " than the divergence limit of %.4g cm (<config><divergence>"
+                            + "<floordepth>)", lowest.body(), lowest.top() - p.y(),
+                    lowest.top(), limits.floorDepth()));
         }
         for (int f = 0; f < floors.size(); f++) {
             Floor floor = floors.get(f);

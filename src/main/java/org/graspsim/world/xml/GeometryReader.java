@@ -99,14 +99,15 @@ final class GeometryReader {
                     + " geometry needs <" + child + "> (" + what + ")");
             return Optional.empty();
         }
-        return values.number(e.get(), Bounds.LENGTH);
+        return values.number(e.get());
     }
 
     private Optional<Double> positive(XmlElement g, String child) {
         Optional<Double> v = required(g, child, child + " in cm, > 0");
-        if (v.isPresent() && !(v.get() > 0)) {
+        if (v.isPresent() && !Bounds.LENGTH.contains(v.get())) {
             values.error(values.single(g, child).orElseThrow().where(), "<" + child + "> is "
-                    + Values.format(v.get()) + "; it must be > 0 (cm)");
+                    + Values.format(v.get()) + "; it must be > 0 (cm), within "
+                    + Bounds.LENGTH.describe());
             return Optional.empty();
         }
         return v;
@@ -119,10 +120,12 @@ final class GeometryReader {
                     + " cm, each > 0)");
             return Optional.empty();
         }
-        Optional<Vec3> size = values.vec3(e.get(), Bounds.LENGTH);
-        if (size.isPresent() && !(size.get().x() > 0 && size.get().y() > 0 && size.get().z() > 0)) {
+        Optional<Vec3> size = values.vec3(e.get());
+        if (size.isPresent() && !(Bounds.LENGTH.contains(size.get().x())
+                && Bounds.LENGTH.contains(size.get().y())
+                && Bounds.LENGTH.contains(size.get().z()))) {
             values.error(e.get().where(), "<size> is " + size.get()
-                    + "; each edge length must be > 0 (cm)");
+                    + "; each edge length must be > 0 (cm), within " + Bounds.LENGTH.describe());
             return Optional.empty();
         }
         return size.map(Shape.Box::new);
@@ -229,7 +232,7 @@ final class GeometryReader {
         if (mass.isPresent() && !(Bounds.MASS.contains(mass.get())
                 || staticBody && mass.get() == 0)) {
             values.error(e.get().where(), "<mass> is " + Values.format(mass.get())
-                    + " g; expected " + Bounds.MASS.describe()
+                    + "; it must be > 0 (g), within " + Bounds.MASS.describe()
                     + " (outside it the engine cannot represent the body)");
             return Optional.empty();
         }
