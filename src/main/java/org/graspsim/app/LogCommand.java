@@ -57,8 +57,11 @@ final class LogCommand implements Runnable {
             out.printf(Locale.ROOT, "%d steps, every %d of %.5f s%s%n", s.steps(), s.every(),
                     s.timestep(), s.steps() == 0 ? "" : String.format(Locale.ROOT,
                             ", t = %.4f .. %.4f s", s.firstTime(), s.lastTime()));
-            out.println(s.complete() ? "complete" : "INCOMPLETE: " + s.end()
-                    + "; the steps above are what was recovered");
+            out.println(s.complete() ? "complete"
+                    : (s.damaged() ? "DAMAGED: " : "INCOMPLETE: ") + s.end()
+                    + "; the steps above are what was recovered"
+                    + (s.damaged() ? " ('log csv' and 'replay' need --partial to use them)"
+                            : ""));
             out.printf(Locale.ROOT, "contact points recorded: %d%n", contacts[0]);
             out.println("channels:");
             for (String name : channelNames(s.channels())) {
@@ -86,6 +89,10 @@ final class LogCommand implements Runnable {
         @Option(names = "--out", required = true, paramLabel = "FILE.csv")
         private Path out;
 
+        @Option(names = "--partial", description = "export the valid steps of a damaged log"
+                + " (one with invalid content or bad bytes before its end) up to the damage")
+        private boolean partial;
+
         @Spec
         private picocli.CommandLine.Model.CommandSpec spec;
 
@@ -94,6 +101,8 @@ final class LogCommand implements Runnable {
             requireFile(log);
             // first pass: the header, to resolve the channel names
             LogReader.Summary head = LogReader.read(log, s -> { });
+            requireUsable(head, partial, spec.commandLine().getErr());
+            OutputPaths.check(out, "--out");
             List<String> all = channelNames(head.channels());
             List<String> chosen = new ArrayList<>();
             for (String c : channels) {
@@ -134,6 +143,26 @@ final class LogCommand implements Runnable {
 
         private static String quote(String s) {
             return s.contains(",") || s.contains("\"") ? "\"" + s.replace("\"", "\"\"") + "\"" : s;
+        }
+    }
+
+    /**
+     * Refuses a damaged log unless {@code --partial} was given; warns about a cut-off one.
+     *
+     * @param head the log's summary
+     * @param partial whether --partial was given
+     * @param err where the warning goes
+     */
+    static void requireUsable(LogReader.Summary head, boolean partial, PrintWriter err) {
+        if (head.damaged() && !partial) {
+            throw new InputException("log " + head.file() + " is damaged: " + head.end()
+                    + "; give --partial to use the " + head.steps() + " valid steps before it");
+        }
+        if (!head.complete()) {
+            err.println("warning: log " + head.file() + (head.damaged() ? " is damaged: "
+                    : " is incomplete: ") + head.end() + "; using the " + head.steps()
+                    + " steps before it");
+            err.flush();
         }
     }
 

@@ -62,6 +62,10 @@ final class ReplayCommand implements Callable<Integer> {
     @Option(names = "--play", description = "start playing (default: paused at the start)")
     private boolean play;
 
+    @Option(names = "--partial", description = "replay the valid steps of a damaged log (one"
+            + " with invalid content or bad bytes before its end) up to the damage")
+    private boolean partial;
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
@@ -70,6 +74,8 @@ final class ReplayCommand implements Callable<Integer> {
         if (!java.nio.file.Files.isRegularFile(log)) {
             throw new InputException(log + ": no such log file");
         }
+        LogCommand.requireUsable(LogReader.read(log, s -> { }), partial,
+                spec.commandLine().getErr());
         return robot == null ? view() : drive();
     }
 

@@ -1,6 +1,7 @@
 package org.graspsim.mesh;
 
 import java.nio.file.Path;
+import org.graspsim.core.SourceLocation;
 
 /**
  * Reads the Object File Format of the Princeton Shape Benchmark (thesis 4.1.4): a header
@@ -89,6 +90,18 @@ final class OffReader {
             for (int k = 1; k + 1 < n; k++) {
                 b.triangle(poly[0], poly[k], poly[k + 1], c.line);
             }
+        }
+        int extraLine = 0;
+        int extra = 0;
+        while (c.next()) {
+            if (c.size() > 0 && extra++ == 0) {
+                extraLine = c.line;
+            }
+        }
+        if (extra > 0) {
+            b.warn(new SourceLocation(file, extraLine, 0), extra + " more lines after the " + nf
+                    + " faces the header declares in line " + countLine + " were ignored; is"
+                    + " the face count in the header too small?");
         }
         return b.build();
     }

@@ -13,6 +13,7 @@ import javax.xml.stream.XMLInputFactory;
 import javax.xml.stream.XMLStreamConstants;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
+import org.graspsim.core.Bounds;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.SafeXml;
 import org.graspsim.core.SourceLocation;
@@ -42,10 +43,14 @@ public final class LogReader {
      * @param lastTime time of the last complete step, s (NaN when there is none)
      * @param complete whether the log ended properly
      * @param end where and why reading stopped early, empty for a complete log
+     * @param damaged whether reading stopped at invalid content (a non-finite value, time
+     *     going backwards, a repeated step) or at bad bytes with more data after them, rather
+     *     than at a plain cut-off end; a damaged log is refused by {@code log csv} and
+     *     {@code replay} unless they are given {@code --partial}
      */
     public record Summary(Path file, String world, double timestep, int every,
             LogChannels channels, long steps, double firstTime, double lastTime,
-            boolean complete, String end) {}
+            boolean complete, String end, boolean damaged) {}
 
     /**
      * A whole log in memory (for tests and short logs; stream long ones).
@@ -85,6 +90,9 @@ public final class LogReader {
         }
     }
 
+    /** Bytes after a read error beyond which the log counts as damaged, not cut off. */
+    private static final long TAIL = 64;
+
     /** One pass over a log. */
     private static final class Parser {
         private final Path file;
@@ -101,6 +109,7 @@ public final class LogReader {
         private long count;
         private double first = Double.NaN;
         private double last = Double.NaN;
+        private long lastN = -1;
 
         Parser(Path file, InputStream in, Consumer<LogStep> consumer) {
             this.file = file;
@@ -118,7 +127,7 @@ public final class LogReader {
                     int ev = x.next();
                     if (ev != XMLStreamConstants.START_ELEMENT) {
                         if (ev == XMLStreamConstants.END_ELEMENT && x.getLocalName().equals("log")) {
-                            return summary(true, "");
+                            return summary(true, "", false);
                         }
                         continue;
                     }
@@ -133,38 +142,82 @@ public final class LogReader {
                     } else if (name.equals("channels")) {
                         channels();
                     } else if (name.equals("step")) {
-                        LogStep s = step();
+                        SourceLocation at = where(x.getLocation());
+                        LogStep s;
+                        try {
+                            s = step();
+                        } catch (InputFileException bad) {
+                            return summary(false, "not valid from " + bad.getMessage() + "; "
+                                    + count + " valid steps before", true);
+                        }
+                        if (s.step() <= lastN || !(s.time() > last || count == 0)) {
+                            return summary(false, "not valid from " + at + ": step n=" + s.step()
+                                    + " t=" + s.time() + " s does not follow step n=" + lastN
+                                    + " t=" + last + " s (time must increase, each step once); "
+                                    + count + " valid steps before", true);
+                        }
                         if (count == 0) {
                             first = s.time();
                         }
                         last = s.time();
+                        lastN = s.step();
                         count++;
                         consumer.accept(s);
                     } else {
                         throw error("unexpected <" + name + ">; a log holds <channels> and <step>");
                     }
                 }
-                return summary(false, "the file ends before </log>");
-            } catch (XMLStreamException e) {
-                if (!started) {
-                    throw new InputFileException(where(e.getLocation()),
-                            "not a readable log: " + e.getMessage());
+                return summary(false, "the file ends before </log>", false);
+            } catch (XMLStreamException | RuntimeException e) {
+                if (e instanceof InputFileException i) {
+                    throw i; // the header or the channels: the whole file is not a valid log
                 }
-                return summary(false, "cut off at " + where(e.getLocation()) + " after "
-                        + count + " complete steps");
+                Location l = e instanceof XMLStreamException xe ? xe.getLocation()
+                        : x == null ? null : x.getLocation();
+                String why = e.getMessage() == null ? e.toString()
+                        : e.getMessage().replaceAll("^ParseError at \\[row,col\\]:\\[\\d+,\\d+\\]\\s*"
+                                + "Message: ", "");
+                if (!started) {
+                    throw new InputFileException(where(l), "not a readable log: " + why);
+                }
+                long after = bytesAfter(l);
+                if (after > TAIL) {
+                    return summary(false, "damaged at " + where(l) + " (" + why + "), with "
+                            + after + " more bytes after it; " + count + " valid steps before",
+                            true);
+                }
+                return summary(false, "cut off at " + where(l) + " after "
+                        + count + " complete steps", false);
             }
         }
 
-        private Summary summary(boolean complete, String end) {
+        /** How many bytes of the file follow a location (0 when unknown). */
+        private long bytesAfter(Location l) {
+            try {
+                return l == null || l.getCharacterOffset() < 0 ? 0
+                        : Math.max(0, Files.size(file) - l.getCharacterOffset());
+            } catch (IOException e) {
+                return 0;
+            }
+        }
+
+        private Summary summary(boolean complete, String end, boolean damaged) {
             return new Summary(file, world, timestep, every,
                     new LogChannels(bodies, sensors, controllers, targets), count, first, last,
-                    complete, end);
+                    complete, end, damaged);
         }
 
         private void header() {
             world = attr("world");
             timestep = number(attr("timestep"));
-            every = (int) number(attr("every"));
+            Bounds.TIMESTEP.problem(timestep, "<log> timestep").ifPresent(m -> {
+                throw error(m);
+            });
+            double e = number(attr("every"));
+            Bounds.EVERY.problem(e, "<log> every").ifPresent(m -> {
+                throw error(m);
+            });
+            every = (int) e;
             String v = attr("version");
             if (!v.equals(Integer.toString(LogWriter.VERSION))) {
                 throw error("log version " + v + "; this graspsim reads version "
@@ -182,20 +235,32 @@ public final class LogReader {
                     continue;
                 }
                 switch (x.getLocalName()) {
-                    case "body" -> bodies.add(attr("name"));
-                    case "sensor" -> sensors.add(new LogChannels.Sensor(attr("name"),
-                            attr("type"), (int) number(attr("size"))));
-                    case "controller" -> controllers.add(attr("name"));
-                    case "target" -> targets.add(new LogChannels.Target(attr("joint"),
-                            attr("source")));
+                    case "body" -> bodies.add(unique("body", attr("name"), bodies));
+                    case "sensor" -> sensors.add(new LogChannels.Sensor(unique("sensor",
+                            attr("name"), sensors.stream().map(LogChannels.Sensor::name)
+                                    .toList()), attr("type"), size(attr("size"))));
+                    case "controller" -> controllers.add(unique("controller", attr("name"),
+                            controllers));
+                    case "target" -> targets.add(new LogChannels.Target(unique("target",
+                            attr("joint"), targets.stream().map(LogChannels.Target::joint)
+                                    .toList()), attr("source")));
                     default -> throw error("unexpected <" + x.getLocalName() + "> in <channels>");
                 }
             }
         }
 
         private LogStep step() throws XMLStreamException {
-            long n = (long) number(attr("n"));
+            double nd = number(attr("n"));
+            if (!Bounds.STEPS.contains(nd)) {
+                throw error("<step> n=\"" + attr("n") + "\"; expected a step number in "
+                        + Bounds.STEPS.describe());
+            }
+            long n = (long) nd;
             double t = number(attr("t"));
+            if (!Bounds.TIME.contains(t)) {
+                throw error("<step> t=\"" + attr("t") + "\"; expected a time in "
+                        + Bounds.TIME.describe());
+            }
             LogStep.BodyState[] b = new LogStep.BodyState[bodies.size()];
             double[][] s = new double[sensors.size()][];
             LogStep.ControllerState[] c = new LogStep.ControllerState[controllers.size()];
@@ -220,15 +285,30 @@ public final class LogReader {
                             quat(attr("q")), vec(attr("v")), vec(attr("w")));
                     case "s" -> s[index(s.length)] = numbers(attr("v"), -1);
                     case "c" -> c[index(c.length)] = new LogStep.ControllerState(
-                            number(attr("sp")), number(attr("out")),
+                            finite(attr("sp")), finite(attr("out")),
                             Boolean.parseBoolean(attr("en")));
                     case "t" -> tg = numbers(attr("v"), targets.size());
                     case "k" -> k.add(new LogStep.ContactRecord(body(attr("a")), body(attr("b")),
-                            vec(attr("p")), vec(attr("n")), number(attr("imp"))));
+                            vec(attr("p")), vec(attr("n")), finite(attr("imp"))));
                     default -> throw error("unexpected <" + x.getLocalName() + "> in <step>");
                 }
             }
             throw new XMLStreamException("the file ends inside a step", x.getLocation());
+        }
+
+        private String unique(String what, String name, List<String> seen) {
+            if (seen.contains(name)) {
+                throw error("a second " + what + " channel '" + name + "'; each channel once");
+            }
+            return name;
+        }
+
+        private int size(String text) {
+            double v = number(text);
+            if (!(v >= 1 && v <= 1 << 16 && v == Math.rint(v))) {
+                throw error("sensor size " + text + "; expected a whole number 1..65536");
+            }
+            return (int) v;
         }
 
         private void checkFilled(Object[] a, String what) {
@@ -271,6 +351,16 @@ public final class LogReader {
             }
         }
 
+        /** A recorded value: finite (NaN and infinity mean the recording is not valid). */
+        private double finite(String text) {
+            double v = number(text);
+            if (!Double.isFinite(v)) {
+                throw error("<" + x.getLocalName() + "> holds '" + text + "'; recorded values"
+                        + " must be finite");
+            }
+            return v;
+        }
+
         private double[] numbers(String text, int expected) {
             String[] parts = text.isBlank() ? new String[0] : text.trim().split(" ");
             if (expected >= 0 && parts.length != expected) {
@@ -278,7 +368,7 @@ public final class LogReader {
             }
             double[] d = new double[parts.length];
             for (int i = 0; i < d.length; i++) {
-                d[i] = number(parts[i]);
+                d[i] = finite(parts[i]);
             }
             return d;
         }

@@ -81,8 +81,9 @@ final class ConfigReader {
     private Optional<Integer> iterations(XmlElement e) {
         Optional<Integer> v = values.integer(e);
         if (v.isPresent() && !Bounds.ITERATIONS.contains(v.get())) {
-            values.error(e.where(), "<iterations> is " + v.get() + "; expected "
-                    + Bounds.ITERATIONS.describe() + " (default "
+            values.error(e.where(), "<iterations> is " + v.get() + "; it must be "
+                    + Bounds.fmt(Bounds.ITERATIONS.min()) + ".."
+                    + Bounds.fmt(Bounds.ITERATIONS.max()) + " (default "
                     + SimulationConfig.DEFAULT_ITERATIONS + ")");
             return Optional.empty();
         }

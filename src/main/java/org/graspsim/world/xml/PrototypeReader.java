@@ -95,7 +95,7 @@ final class PrototypeReader {
             Optional<Double> v = values.number(e);
             if (v.isPresent() && !Bounds.FRICTION.contains(v.get())) {
                 values.error(e.where(), "<friction> is " + Values.format(v.get())
-                        + "; expected " + Bounds.FRICTION.describe() + " (default 0.5)");
+                        + "; it must be >= 0 and <= " + Bounds.fmt(Bounds.FRICTION.max()) + " (default 0.5)");
                 return Optional.empty();
             }
             sink.ok &= v.isPresent();

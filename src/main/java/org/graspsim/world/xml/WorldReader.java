@@ -44,6 +44,8 @@ public final class WorldReader {
     private final Map<String, Prototype> prototypes = new LinkedHashMap<>();
     /** Real paths of the files read so far (a file reached twice is read once). */
     private final Set<Path> read = new HashSet<>();
+    /** the real paths read as prototype files (the rest of {@code read}: world, libraries) */
+    private final Set<Path> prototypeFiles = new HashSet<>();
     /** The include chain being read, as the user would name the files, outermost first. */
     private final Deque<Path> chain = new ArrayDeque<>();
     private final Deque<Path> realChain = new ArrayDeque<>();
@@ -214,9 +216,26 @@ public final class WorldReader {
         }
         Optional<Path> file = referencedFile(p, "file", "prototype file");
         Optional<Path> real = file.flatMap(this::realPath);
+        if (real.isPresent() && realChain.contains(real.get())) {
+            List<String> names = new ArrayList<>();
+            chain.descendingIterator().forEachRemaining(f -> names.add(f.toString()));
+            names.add(file.get().toString());
+            values.error(p.attributeWhere("file"), "prototype file cycle: "
+                    + String.join(" -> ", names) + "; a <prototype file> must name a file"
+                    + " holding one <prototype>, not a file that is being read");
+            return;
+        }
+        if (real.isPresent() && read.contains(real.get())
+                && !prototypeFiles.contains(real.get())) {
+            values.error(p.attributeWhere("file"), "prototype file '" + file.get() + "' was"
+                    + " already read as a world or library; a <prototype file> must name a"
+                    + " file holding one <prototype>");
+            return;
+        }
         if (real.isEmpty() || !read.add(real.get())) {
             return; // reported, or already read through another path
         }
+        prototypeFiles.add(real.get());
         loader.load(file.get(), "prototype").ifPresent(root -> {
             if (root.attribute("file").isPresent()) {
                 values.error(root.attributeWhere("file"), "the root of a prototype file must be"
