@@ -254,4 +254,117 @@ class HostileInputTest {
                     "s.xml:4:", "names body 'nosuchbody'");
         }
     }
+
+    private Path recordedLog() throws IOException {
+        Path w = write("ok.xml", CUBE.formatted("", "5 5 5", "10"));
+        Path log = dir.resolve("good.log.xml");
+        assertEquals(0, run("run", w.toString(), "--duration", "0.2", "--record",
+                log.toString()).code());
+        return log;
+    }
+
+    private Path damaged(Path log, String name, String from, String to) throws IOException {
+        String text = Files.readString(log);
+        assertTrue(text.contains(from), from);
+        return write(name, text.replaceFirst(java.util.regex.Pattern.quote(from),
+                java.util.regex.Matcher.quoteReplacement(to)));
+    }
+
+    @Test
+    void damagedLogsSayWhereTheyStopBeingValidAndNeedPartial() throws IOException {
+        Path log = recordedLog();
+        Path csv = dir.resolve("out.csv");
+        String[][] cases = {
+            {"back.xml", "<step n=\"21\" t=\"0.042\">", "<step n=\"19\" t=\"0.038\">",
+                "does not follow step n=20"},
+            {"dup.xml", "<step n=\"21\" t=\"0.042\">", "<step n=\"20\" t=\"0.042\">",
+                "each step once"},
+            {"tnan.xml", "<step n=\"11\" t=\"0.022\">", "<step n=\"11\" t=\"NaN\">",
+                "expected a time"},
+            {"byte.xml", "<step n=\"31\"", "<st\u0001p n=\"31\"", "more bytes after it"},
+        };
+        for (String[] c : cases) {
+            Path bad = damaged(log, c[0], c[1], c[2]);
+            Result info = run("log", "info", bad.toString());
+            assertEquals(0, info.code(), info.err());
+            assertTrue(info.out().contains("DAMAGED") && info.out().contains(c[3]),
+                    c[0] + ": " + info.out());
+            {
+                userError(run("log", "csv", bad.toString(), "--channels", "cube.y", "--out",
+                        csv.toString()), "is damaged", "--partial");
+                Result partial = run("log", "csv", bad.toString(), "--channels", "cube.y",
+                        "--out", csv.toString(), "--partial");
+                assertEquals(0, partial.code(), partial.err());
+                assertTrue(partial.err().contains("warning"), partial.err());
+            }
+        }
+        Path nanValue = write("nanvalue.xml", Files.readString(log)
+                .replaceFirst("(<step n=\"11\"[^>]*>\\s*<b i=\"0\" p=\")[^ ]*", "$1NaN"));
+        Result info = run("log", "info", nanValue.toString());
+        assertTrue(info.out().contains("10 steps") && info.out().contains("must be finite"),
+                info.out());
+        userError(run("log", "info", damaged(log, "every.xml", "every=\"1\"", "every=\"0\"")
+                .toString()), "every.xml:", "every");
+    }
+
+    @Test
+    void invalidUtf8InALogIsLocatedAndNothingElseIsPrinted() throws IOException {
+        Path log = recordedLog();
+        byte[] b = Files.readAllBytes(log);
+        String text = new String(b, java.nio.charset.StandardCharsets.UTF_8);
+        int at = text.indexOf("<step n=\"6\"");
+        byte[] bad = new byte[b.length + 2];
+        System.arraycopy(b, 0, bad, 0, at);
+        bad[at] = (byte) 0xff;
+        bad[at + 1] = (byte) 0xfe;
+        System.arraycopy(b, at, bad, at + 2, b.length - at);
+        Path f = dir.resolve("utf.xml");
+        Files.write(f, bad);
+        java.io.PrintStream old = System.err;
+        java.io.ByteArrayOutputStream captured = new java.io.ByteArrayOutputStream();
+        System.setErr(new java.io.PrintStream(captured, true,
+                java.nio.charset.StandardCharsets.UTF_8));
+        Result info;
+        try {
+            info = run("log", "info", f.toString());
+        } finally {
+            System.setErr(old);
+        }
+        assertFalse(captured.toString(java.nio.charset.StandardCharsets.UTF_8)
+                .contains("[Fatal Error]"), captured.toString());
+        assertTrue(info.out().contains("5 steps") && info.out().contains("not valid UTF-8")
+                && info.out().contains("utf.xml:"), info.out());
+    }
+
+    @Test
+    void aWorldThatIsItsOwnPrototypeFileIsACycle() throws IOException {
+        Path w = write("self.xml", """
+                <world>
+                  <prototype file="self.xml"/>
+                </world>
+                """);
+        userError(run("check", w.toString()), "self.xml:2:", "prototype file cycle");
+        write("lib/library.xml", """
+                <library>
+                  <prototype file="../top.xml"/>
+                </library>
+                """);
+        Path top = write("top.xml", """
+                <world>
+                  <include file="lib/library.xml"/>
+                </world>
+                """);
+        userError(run("check", top.toString()), "library.xml:2:", "prototype file cycle");
+    }
+
+    @Test
+    void anOffFileWithMoreFacesThanDeclaredWarns() throws IOException {
+        Path off = write("t.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+        Result r = run("import-mesh", off.toString(), "--mass", "10", "--out",
+                dir.resolve("t.xml").toString());
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains("warning") && r.out().contains("1 more lines after the 3"
+                + " faces"), r.out());
+    }
 }

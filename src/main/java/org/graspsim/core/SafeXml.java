@@ -19,6 +19,8 @@ public final class SafeXml {
         XMLInputFactory f = XMLInputFactory.newFactory();
         f.setProperty(XMLInputFactory.SUPPORT_DTD, false);
         f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
+        // problems come back as located exceptions; nothing is printed on stderr
+        f.setXMLReporter((message, type, info, location) -> { });
         return f;
     }
 }

@@ -93,6 +93,9 @@ public final class LogReader {
     /** Bytes after a read error beyond which the log counts as damaged, not cut off. */
     private static final long TAIL = 64;
 
+    /** What a byte that is not valid UTF-8 decodes to. */
+    private static final char BAD = '\uFFFD';
+
     /** One pass over a log. */
     private static final class Parser {
         private final Path file;
@@ -122,9 +125,19 @@ public final class LogReader {
             f.setProperty(XMLInputFactory.IS_COALESCING, false);
             boolean started = false;
             try {
-                x = f.createXMLStreamReader(in);
+                // decoded here, bad bytes as U+FFFD, reported with their place (the JDK's own
+                // decoder prints an unlocated "[Fatal Error]" line on stderr)
+                x = f.createXMLStreamReader(new java.io.InputStreamReader(in,
+                        java.nio.charset.StandardCharsets.UTF_8));
                 while (x.hasNext()) {
                     int ev = x.next();
+                    if (ev == XMLStreamConstants.CHARACTERS && x.getText().indexOf(BAD) >= 0) {
+                        if (!started) {
+                            throw error("not valid UTF-8");
+                        }
+                        return summary(false, "damaged at " + where(x.getLocation())
+                                + " (not valid UTF-8); " + count + " valid steps before", true);
+                    }
                     if (ev != XMLStreamConstants.START_ELEMENT) {
                         if (ev == XMLStreamConstants.END_ELEMENT && x.getLocalName().equals("log")) {
                             return summary(true, "", false);
@@ -177,6 +190,9 @@ public final class LogReader {
                 String why = e.getMessage() == null ? e.toString()
                         : e.getMessage().replaceAll("^ParseError at \\[row,col\\]:\\[\\d+,\\d+\\]\\s*"
                                 + "Message: ", "");
+                if (why.contains("Input length") || why.contains("MalformedInput")) {
+                    why = "not valid UTF-8";
+                }
                 if (!started) {
                     throw new InputFileException(where(l), "not a readable log: " + why);
                 }
@@ -277,6 +293,9 @@ public final class LogReader {
                     }
                     return new LogStep(n, t, List.of(b), List.of(s), List.of(c), k, tg);
                 }
+                if (ev == XMLStreamConstants.CHARACTERS && x.getText().indexOf(BAD) >= 0) {
+                    throw error("not valid UTF-8");
+                }
                 if (ev != XMLStreamConstants.START_ELEMENT) {
                     continue;
                 }
@@ -339,6 +358,9 @@ public final class LogReader {
             String v = x.getAttributeValue(null, name);
             if (v == null) {
                 throw error("<" + x.getLocalName() + "> lacks the attribute " + name);
+            }
+            if (v.indexOf(BAD) >= 0) {
+                throw error("<" + x.getLocalName() + "> " + name + " is not valid UTF-8");
             }
             return v;
         }
