@@ -367,4 +367,29 @@ class HostileInputTest {
         assertTrue(r.out().contains("warning") && r.out().contains("1 more lines after the 3"
                 + " faces"), r.out());
     }
+
+    @Test
+    void startOverlapsAreListedByCheckAndWarnedByRun() throws IOException {
+        Path w = write("overlap.xml", """
+                <world>
+                  <prototype name="floor" static="true">
+                    <geometry type="box"><size>200 2 200</size></geometry>
+                  </prototype>
+                  <prototype name="cube">
+                    <geometry type="box"><size>5 5 5</size><mass>100</mass></geometry>
+                  </prototype>
+                  <instance name="floor" prototype="floor"><position>0 -1 0</position></instance>
+                  <instance name="a" prototype="cube"><position>0 2.5 0</position></instance>
+                  <instance name="b" prototype="cube"><position>0 5.5 0</position></instance>
+                  <instance name="c" prototype="cube"><position>20 2.55 0</position></instance>
+                </world>
+                """);
+        Result check = run("check", w.toString());
+        assertEquals(0, check.code(), check.err());
+        assertTrue(check.out().contains("bodies 'a' and 'b' overlap by 2.000 cm"), check.out());
+        assertFalse(check.out().contains("'c'"), "0.5 mm above the floor is no overlap");
+        Result r = run("run", w.toString(), "--duration", "0.01");
+        assertTrue(r.err().contains("warning: ") && r.err().contains("'a' and 'b' overlap"),
+                r.err());
+    }
 }

@@ -36,6 +36,7 @@ final class CheckCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        OutputPaths.check(report, "--report");
         long start = System.nanoTime();
         AssembledWorld w = WorldArgument.load(world);
         SimulatedWorld sw = SimulatedWorld.of(w);
@@ -46,6 +47,16 @@ final class CheckCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "world %s is valid: %d bodies, %d joints, %d devices"
                 + " (loaded and built in %.3f s)%n", world, physics.bodies().size(),
                 physics.joints().size(), w.devices().size(), seconds);
+        java.util.List<org.graspsim.sim.StartOverlaps.Overlap> overlaps =
+                org.graspsim.sim.StartOverlaps.find(
+                        org.graspsim.physics.PhysicsBuilder.build(w),
+                        w.config().divergence().overlap());
+        if (!overlaps.isEmpty()) {
+            out.printf(Locale.ROOT, "start overlaps deeper than %.3g cm (the first steps push"
+                    + " these bodies apart, often explosively):%n",
+                    w.config().divergence().overlap());
+            overlaps.forEach(o -> out.println("  " + o));
+        }
         if (report != null) {
             StateReport.write(sw, world.toString(), report);
             out.println("report written to " + report);

@@ -75,8 +75,18 @@ final class RunCommand implements Callable<Integer> {
         OutputPaths.check(report, "--report");
         OutputPaths.check(record, "--record");
         OutputPaths.check(saveState, "--save-state");
-        SimulatedWorld sw = SimulatedWorld.of(WorldArgument.load(world));
+        org.graspsim.world.AssembledWorld assembled = WorldArgument.load(world);
+        SimulatedWorld sw = SimulatedWorld.of(assembled);
         Simulator sim = sw.simulator();
+        if (loadState == null) {
+            // on a second physics world, so that the run itself is not touched by the check
+            for (var o : org.graspsim.sim.StartOverlaps.find(
+                    org.graspsim.physics.PhysicsBuilder.build(assembled),
+                    assembled.config().divergence().overlap())) {
+                spec.commandLine().getErr().println("warning: " + world + ": " + o
+                        + " ('graspsim check' lists every overlap)");
+            }
+        }
         if (loadState != null) {
             for (String inexact : StateFile.read(loadState).restore(sw, loadState)) {
                 spec.commandLine().getErr().println("warning: " + loadState + ": not restored"

@@ -64,11 +64,17 @@ final class ScenarioCommand implements Callable<Integer> {
             throw new InputException("--record needs the simulator (--robot sim); the mock has"
                     + " no bodies to record");
         }
-        if (every < 1) {
-            throw new InputException("--every " + every + ": expected a whole number >= 1");
+        if (!org.graspsim.core.Bounds.EVERY.contains(every)) {
+            throw new InputException("--every " + every + ": expected a whole number in "
+                    + org.graspsim.core.Bounds.EVERY.describe());
         }
+        OutputPaths.check(record, "--record");
         String name = ScenarioReader.read(file).name();
         Path dir = out != null ? out : Path.of("experiments", "scenario-" + name);
+        if (java.nio.file.Files.exists(dir) && !java.nio.file.Files.isDirectory(dir)) {
+            throw new InputException("--out " + dir + " is a file; expected a folder for the"
+                    + " report");
+        }
         PrintWriter o = spec.commandLine().getOut();
         ScenarioExperiment e = ScenarioExperiment.file(file, target, Optional.ofNullable(record),
                 every);

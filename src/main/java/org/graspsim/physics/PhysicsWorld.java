@@ -256,6 +256,19 @@ public final class PhysicsWorld {
     }
 
     /**
+     * The contact points at the current poses, found by one collision-detection pass without a
+     * step (start overlaps). The pass creates contact manifolds, so use it on a world that is
+     * not going to be stepped, or accept that the first step starts from them.
+     *
+     * @return every point of every manifold between two named bodies
+     */
+    public List<Contact> detectContacts() {
+        checkThread();
+        dynamics.performDiscreteCollisionDetection();
+        return contacts();
+    }
+
+    /**
      * The bodies a body touches in the last step: those sharing a contact point with it whose
      * surfaces are at most {@code maxDistance} apart.
      *
