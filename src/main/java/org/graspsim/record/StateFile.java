@@ -84,7 +84,10 @@ public final class StateFile {
         }
         try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
             XMLInputFactory f = SafeXml.inputFactory();
-            return new Reader(file, f.createXMLStreamReader(in)).read();
+            // decoded here: bytes that are not UTF-8 become U+FFFD and fail as a located bad
+            // value, instead of the JDK decoder's unlocated "[Fatal Error]" line on stderr
+            return new Reader(file, f.createXMLStreamReader(new java.io.InputStreamReader(in,
+                    java.nio.charset.StandardCharsets.UTF_8))).read();
         } catch (IOException e) {
             throw new InputFileException(SourceLocation.of(file), "cannot read the state file: "
                     + e.getMessage());
@@ -444,6 +447,9 @@ public final class StateFile {
             String v = x.getAttributeValue(null, name);
             if (v == null) {
                 throw error("<" + x.getLocalName() + "> lacks the attribute " + name);
+            }
+            if (v.indexOf('\uFFFD') >= 0) {
+                throw error("<" + x.getLocalName() + "> " + name + " is not valid UTF-8");
             }
             return v;
         }
