@@ -41,6 +41,7 @@ final class CheckCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        OutputPaths.check(report, "--report");
         long start = System.nanoTime();
         AssembledWorld w = WorldLoader.load(world);
         SimulatedWorld sw = SimulatedWorld.of(engine.apply(w));
@@ -53,6 +54,16 @@ final class CheckCommand implements Callable<Integer> {
                 physics.bodies().size(), physics.joints().size(), w.devices().size(), seconds,
                 physics.engine());
         out.println(overlap(physics));
+        java.util.List<org.graspsim.sim.StartOverlaps.Overlap> overlaps =
+                org.graspsim.sim.StartOverlaps.find(
+                        org.graspsim.physics.PhysicsBuilder.build(engine.apply(w)),
+                        w.config().divergence().overlap());
+        if (!overlaps.isEmpty()) {
+            out.printf(Locale.ROOT, "start overlaps deeper than %.3g cm (the first steps push"
+                    + " these bodies apart, often explosively):%n",
+                    w.config().divergence().overlap());
+            overlaps.forEach(o -> out.println("  " + o));
+        }
         if (report != null) {
             StateReport.write(sw, world.toString(), report);
             out.println("report written to " + report);

@@ -119,6 +119,14 @@ public abstract class PhysicsBody {
     public abstract Pose pose();
 
     /**
+     * Whether the body's world transform holds only finite numbers (a body that blew up does
+     * not; its {@link #pose()} is then undefined).
+     *
+     * @return true when position and orientation are finite
+     */
+    public abstract boolean isFinite();
+
+    /**
      * The prototype origin's pose in the world.
      *
      * @return the pose, cm

@@ -12,10 +12,11 @@ import org.graspsim.core.math.Vec3;
  * @param camera the initial camera
  * @param colours display colour per prototype name (prototypes not named get a default)
  * @param engine the physics engine (default {@link PhysicsEngine#JBULLET})
+ * @param divergence what counts as the simulation blowing up
  */
 public record SimulationConfig(
         Vec3 gravity, double timestep, int iterations, Camera camera, Map<String, Colour> colours,
-        PhysicsEngine engine) {
+        PhysicsEngine engine, DivergenceLimits divergence) {
     /** Default gravity, cm/s². */
     public static final Vec3 DEFAULT_GRAVITY = new Vec3(0, -981, 0);
     /** Default timestep, s. */
@@ -27,6 +28,37 @@ public record SimulationConfig(
     public SimulationConfig {
         colours = Map.copyOf(colours);
         java.util.Objects.requireNonNull(engine, "engine");
+        java.util.Objects.requireNonNull(divergence, "divergence");
+    }
+
+    /**
+     * A configuration with the default divergence limits.
+     *
+     * @param gravity cm/s², world frame
+     * @param timestep s
+     * @param iterations solver iterations per step
+     * @param camera the initial camera
+     * @param colours display colour per prototype name
+     * @param engine the physics engine
+     */
+    public SimulationConfig(Vec3 gravity, double timestep, int iterations, Camera camera,
+            Map<String, Colour> colours, PhysicsEngine engine) {
+        this(gravity, timestep, iterations, camera, colours, engine, DivergenceLimits.DEFAULT);
+    }
+
+    /**
+     * A configuration on the default engine (JBullet).
+     *
+     * @param gravity cm/s², world frame
+     * @param timestep s
+     * @param iterations solver iterations per step
+     * @param camera the initial camera
+     * @param colours display colour per prototype name
+     * @param divergence what counts as the simulation blowing up
+     */
+    public SimulationConfig(Vec3 gravity, double timestep, int iterations, Camera camera,
+            Map<String, Colour> colours, DivergenceLimits divergence) {
+        this(gravity, timestep, iterations, camera, colours, PhysicsEngine.JBULLET, divergence);
     }
 
     /**
@@ -50,7 +82,8 @@ public record SimulationConfig(
      * @return the copy
      */
     public SimulationConfig withEngine(PhysicsEngine other) {
-        return new SimulationConfig(gravity, timestep, iterations, camera, colours, other);
+        return new SimulationConfig(gravity, timestep, iterations, camera, colours, other,
+                divergence);
     }
 
     /**

@@ -57,6 +57,15 @@ final class Bullet3Body extends PhysicsBody {
     }
 
     @Override
+    public boolean isFinite() {
+        com.jme3.math.Vector3f v = rigidBody.getPhysicsLocation(scratchVector);
+        com.jme3.math.Matrix3f m = rigidBody.getPhysicsRotationMatrix(scratchMatrix);
+        return Float.isFinite(v.x) && Float.isFinite(v.y) && Float.isFinite(v.z)
+                && Float.isFinite(m.get(0, 0) + m.get(0, 1) + m.get(0, 2) + m.get(1, 0)
+                        + m.get(1, 1) + m.get(1, 2) + m.get(2, 0) + m.get(2, 1) + m.get(2, 2));
+    }
+
+    @Override
     public Pose pose() {
         Pose p = cachedPose;
         if (p == null) {

@@ -30,6 +30,15 @@ final class JBulletBody extends PhysicsBody {
 
     /** Reads the rigid body's world transform (not the extrapolated motion state). */
     @Override
+    public boolean isFinite() {
+        rigidBody.getWorldTransform(scratch);
+        javax.vecmath.Matrix3f m = scratch.basis;
+        return Float.isFinite(scratch.origin.x) && Float.isFinite(scratch.origin.y)
+                && Float.isFinite(scratch.origin.z) && Float.isFinite(m.m00 + m.m01 + m.m02
+                        + m.m10 + m.m11 + m.m12 + m.m20 + m.m21 + m.m22);
+    }
+
+    @Override
     public Pose pose() {
         rigidBody.getWorldTransform(scratch);
         return Converter.toPose(scratch);
