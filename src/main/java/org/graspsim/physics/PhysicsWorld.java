@@ -256,6 +256,31 @@ public final class PhysicsWorld {
     }
 
     /**
+     * The friction coefficient the engine uses at contacts between two bodies: JBullet combines
+     * the two materials' coefficients as their product, limited to 10 (its
+     * {@code ManifoldResult.calculateCombinedFriction}); this is the value its manifold points
+     * carry.
+     *
+     * @param bodyA a body's name
+     * @param bodyB the other body's name
+     * @return the combined coefficient (dimensionless)
+     * @throws IllegalArgumentException for an unknown body
+     */
+    public double combinedFriction(String bodyA, String bodyB) {
+        float product = knownBody(bodyA).rigidBody().getFriction()
+                * knownBody(bodyB).rigidBody().getFriction();
+        return Math.max(-10f, Math.min(10f, product));
+    }
+
+    private PhysicsBody knownBody(String name) {
+        PhysicsBody b = bodies.get(name);
+        if (b == null) {
+            throw new IllegalArgumentException("no body '" + name + "' in the physics world");
+        }
+        return b;
+    }
+
+    /**
      * The bodies a body touches in the last step: those sharing a contact point with it whose
      * surfaces are at most {@code maxDistance} apart.
      *
