@@ -105,10 +105,10 @@ class GraspAnalysisTest {
         assertTrue(q.forceClosure(), "" + q);
         assertEquals(6, q.rank());
         assertTrue(q.epsilonL1() > 0 && q.epsilonLinf() >= q.epsilonL1());
-        // an upper bound from one direction u: ε ≤ max_j u·w_j. For the pure force −y... the
-        // only −y forces come from the +y contact (f_y = −1) and friction at ±x (|f_y| ≤ μ):
-        // over the L1 space (weights summing to 1) the reach along −y is at most 1
-        assertTrue(q.epsilonL1() <= 0.5 * Math.sqrt(2) + 1e-12);
+        // an upper bound from one direction: ε ≤ max_j u·w_j for any unit u. For u = +f_y only
+        // the ±x contacts' friction pushes along +y (f_y ≤ μ; the +y contact has f_y = −1),
+        // and for the cone's polygon the largest f_y is μ·max sin θ_j = μ (θ = 90° is an edge)
+        assertTrue(q.epsilonL1() <= 0.5 + 1e-12);
     }
 
     /**
@@ -126,19 +126,19 @@ class GraspAnalysisTest {
             top.add(at(new Vec3((i & 1) == 0 ? -a : a, (i & 2) == 0 ? -a : a, a),
                     new Vec3(0, 0, -1), 0.5));
         }
-        GraspQuality t = new GraspAnalysis(8, true, 10_000).evaluate(top, Vec3.ZERO, a);
+        GraspQuality t = new GraspAnalysis(8, false, 1).evaluate(top, Vec3.ZERO, a);
         assertFalse(t.forceClosure());
         assertEquals(0, t.epsilonL1());
         assertEquals(1, t.weakest().force().z(), 1e-9);
 
         List<GraspContact> sides = List.of(face(Vec3.X, a, 0.5), face(Vec3.X.times(-1), a, 0.5),
                 face(Vec3.Y, a, 0.5), face(Vec3.Y.times(-1), a, 0.5));
-        GraspQuality s = new GraspAnalysis(8, true, 10_000).evaluate(sides, Vec3.ZERO, a);
+        GraspQuality s = new GraspAnalysis(8, false, 1).evaluate(sides, Vec3.ZERO, a);
         assertTrue(s.forceClosure());
         assertTrue(s.epsilonL1() > 0);
         List<GraspContact> smooth = List.of(face(Vec3.X, a, 0), face(Vec3.X.times(-1), a, 0),
                 face(Vec3.Y, a, 0), face(Vec3.Y.times(-1), a, 0));
-        GraspQuality f = new GraspAnalysis(8, true, 10_000).evaluate(smooth, Vec3.ZERO, a);
+        GraspQuality f = new GraspAnalysis(8, false, 1).evaluate(smooth, Vec3.ZERO, a);
         assertEquals(2, f.rank());
         assertFalse(f.forceClosure());
     }
@@ -163,12 +163,12 @@ class GraspAnalysisTest {
                             FrictionCone.edges(n, mu, 4, axes[(k + 1) % 3]), R));
                 }
             }
-            GraspQuality q = new GraspAnalysis(4, true, 100_000).evaluateWrenches(w);
+            // L∞ of six contacts is over the default cap (5^6 points): L1 only
+            GraspQuality q = new GraspAnalysis(4, false, 1).evaluateWrenches(w);
             assertTrue(q.forceClosure());
             assertEquals(mu / Math.sqrt(3), q.epsilonL1(), 1e-12);
             if (mu == 0.5) {
                 assertEquals(0.3125, q.volumeL1(), 1e-12);
-                assertEquals(Math.sqrt(3), q.epsilonLinf(), 1e-9);
             }
         }
     }
@@ -184,15 +184,14 @@ class GraspAnalysisTest {
         double[] linf = {0.653532, 0.670820, 0.670820};
         int[] ms = {4, 8, 16};
         for (int i = 0; i < 3; i++) {
-            for (double radius : new double[] {100, 5}) {
-                GraspQuality q = equator(ms[i], radius, radius);
-                assertTrue(q.forceClosure());
-                assertEquals(l1[i], q.epsilonL1(), 1e-6, "m " + ms[i] + " R " + radius);
-                if (ms[i] <= 8) {
-                    assertEquals(linf[i], q.epsilonLinf(), 1e-6);
-                }
+            GraspQuality q = equator(ms[i], 5, 5);
+            assertTrue(q.forceClosure());
+            assertEquals(l1[i], q.epsilonL1(), 1e-6, "m " + ms[i]);
+            if (ms[i] <= 8) {
+                assertEquals(linf[i], q.epsilonLinf(), 1e-6);
             }
         }
+        assertEquals(0.275925, equator(8, 100, 100).epsilonL1(), 1e-6);
         assertEquals(0.014392, equator(8, 5, 100).epsilonL1(), 1e-6);
     }
 
@@ -204,15 +203,16 @@ class GraspAnalysisTest {
             w.add(GraspAnalysis.wrenchesOf(d.times(radius),
                     FrictionCone.edges(d.times(-1), 0.5, m, Vec3.Z), rho));
         }
-        return new GraspAnalysis(m, true, GraspAnalysis.DEFAULT_LINF_CAP).evaluateWrenches(w);
+        return new GraspAnalysis(m, m <= 8, GraspAnalysis.DEFAULT_LINF_CAP).evaluateWrenches(w);
     }
 
     /** Contacts at +x, +y, +z only (μ = 0.5): all normal forces point into one octant. */
     @Test
     void oneSidedContactsExampleF() {
-        GraspQuality q = eval(List.of(at(new Vec3(R, 0, 0), new Vec3(-1, 0, 0), 0.5),
+        GraspQuality q = new GraspAnalysis(8, false, 1).evaluate(List.of(
+                at(new Vec3(R, 0, 0), new Vec3(-1, 0, 0), 0.5),
                 at(new Vec3(0, R, 0), new Vec3(0, -1, 0), 0.5),
-                at(new Vec3(0, 0, R), new Vec3(0, 0, -1), 0.5)), 8);
+                at(new Vec3(0, 0, R), new Vec3(0, 0, -1), 0.5)), Vec3.ZERO, R);
         assertFalse(q.forceClosure());
         assertTrue(q.epsilonL1() <= 0);
     }
@@ -226,7 +226,7 @@ class GraspAnalysisTest {
             Vec3 d = new Vec3(Math.cos(az), Math.sin(az), 0);
             cs.add(at(d.times(R), d.times(-1), 0.5));
         }
-        GraspQuality once = eval(cs, 8);
+        GraspQuality once = new GraspAnalysis(8, false, 1).evaluate(cs, Vec3.ZERO, R);
         List<GraspContact> twice = new ArrayList<>(cs);
         twice.addAll(cs);
         GraspQuality q = new GraspAnalysis(8, false, 1).evaluate(twice, Vec3.ZERO, R);

@@ -17,11 +17,14 @@ import org.graspsim.core.math.Vec3;
  *
  * <p>The L∞ sum has (m+1)^n points; it is built contact by contact, keeping only the hull
  * vertices of each partial sum once it spans 6 dimensions, and it is refused (epsilon NaN with a
- * note) when a partial sum before that reduction would exceed {@code linfCap} points.
+ * note) when a partial sum before that reduction would exceed {@code linfCap} points. The cap
+ * exists because Minkowski sums have many facets: 6 contacts with 4 edges reach 2 030 points
+ * whose hull has about 10⁵ simplicial facets (seconds); the default {@value #DEFAULT_LINF_CAP}
+ * admits 4 contacts with 8 edges. L1 has no cap (20 contacts × 8 edges: about 16 000 facets).
  */
 public final class GraspAnalysis {
     /** the default cap on the points of an L∞ partial Minkowski sum */
-    public static final int DEFAULT_LINF_CAP = 60_000;
+    public static final int DEFAULT_LINF_CAP = 5_000;
     /** the wrench space's dimension */
     public static final int DIM = 6;
     /** partial sums larger than this are reduced to their hull vertices (when 6-D) */
