@@ -184,7 +184,7 @@ public final class GraspAnalysis {
             double[][] w = perContact.get(i);
             long size = (long) sum.size() * (w.length + 1);
             if (size > linfCap) {
-                throw new CapExceeded("L-infinity epsilon not computed: the Minkowski sum of "
+                throw new CapExceeded("the Minkowski sum of "
                         + perContact.size() + " contacts' {0, edge wrenches} sets has " + full
                         + " points; after " + i + " contacts its hull vertices times the next "
                         + (w.length + 1) + " choices are " + size + " points, over the cap of "
