@@ -83,9 +83,20 @@ public final class GraspProbe {
      * @return the contacts, in the engine's manifold order
      */
     public List<GraspContact> contacts(double dt) {
+        return contacts(world.contacts(), dt);
+    }
+
+    /**
+     * The object's contacts among given contact points (e.g. a step's, already grouped).
+     *
+     * @param all contact points of the last step; those not touching the object are skipped
+     * @param dt the last step's length, s
+     * @return the object's contacts with non-static bodies
+     */
+    public List<GraspContact> contacts(List<Contact> all, double dt) {
         List<GraspContact> out = new ArrayList<>();
         String name = object.name();
-        for (Contact c : world.contacts()) {
+        for (Contact c : all) {
             if (c.distance() > TOUCH_DISTANCE) {
                 continue;
             }

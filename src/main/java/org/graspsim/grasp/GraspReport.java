@@ -33,7 +33,20 @@ public record GraspReport(String object, double time, Vec3 centreOfMass,
      */
     public static GraspReport of(GraspProbe probe, GraspAnalysis analysis, double time,
             double dt) {
-        List<GraspContact> cs = probe.contacts(dt);
+        return of(probe, analysis, time, probe.contacts(dt));
+    }
+
+    /**
+     * Evaluates given contacts of the probe's object.
+     *
+     * @param probe the object's probe
+     * @param analysis the analysis settings
+     * @param time the simulated time now, s
+     * @param cs the object's contacts
+     * @return the report
+     */
+    public static GraspReport of(GraspProbe probe, GraspAnalysis analysis, double time,
+            List<GraspContact> cs) {
         Vec3 com = probe.centreOfMass();
         double rho = probe.characteristicLength();
         return new GraspReport(probe.objectName(), time, com, rho, cs,

@@ -92,6 +92,18 @@ public interface Robot extends AutoCloseable {
     List<Sensor> tactileSensors();
 
     /**
+     * The grasp-quality sensors of the robot's world, one entry per value (world-format
+     * {@code graspquality}: epsilon L1, force closure 1/0, volume L1, contacts[, epsilon Linf]),
+     * named {@code SENSOR/VALUE}, e.g. {@code object/quality/epsilonL1}.
+     *
+     * @return the sensors in a fixed order (unmodifiable); empty where the robot has none (the
+     *     real hand, the mock)
+     */
+    default List<Sensor> qualitySensors() {
+        return List.of();
+    }
+
+    /**
      * The robot's clock.
      *
      * @return s: simulated time on the simulator, model time on the mock, wall time since

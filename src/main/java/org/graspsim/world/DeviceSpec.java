@@ -11,7 +11,7 @@ import org.graspsim.core.SourceLocation;
  *
  * @param kind which declaration this is
  * @param type the device type (sensor: "jointangle", "jointvelocity", "sliderposition",
- *     "tactile", "tactilearray"; actuator: "dynamicmotor", "kinematicmotor"; controller: "pid";
+ *     "tactile", "tactilearray", "graspquality"; actuator: "dynamicmotor", "kinematicmotor"; controller: "pid";
  *     coupling: "ratio", "sum")
  * @param name the device's local name, unique among the prototype's devices
  * @param refs the references it makes, by attribute name ("joint", "connector", "sensor",

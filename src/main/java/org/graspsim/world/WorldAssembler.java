@@ -28,7 +28,8 @@ public final class WorldAssembler {
     static final double FRAME_TOLERANCE = 1e-3;
     private static final int MAX_DEPTH = 64;
     private static final Set<String> SENSOR_TYPES =
-            Set.of("jointangle", "jointvelocity", "sliderposition", "tactile", "tactilearray");
+            Set.of("jointangle", "jointvelocity", "sliderposition", "tactile", "tactilearray",
+                    "graspquality");
     private static final Set<String> ACTUATOR_TYPES = Set.of("dynamicmotor", "kinematicmotor");
     private static final Set<String> CONTROLLER_TYPES = Set.of("pid");
     private static final Set<String> COUPLING_TYPES = Set.of("ratio", "sum");

@@ -75,7 +75,7 @@ public final class SimulatedRobot implements Robot {
 
     /** The values of one step; arrays never change after publication. */
     private record Snapshot(double time, double[] angles, double[] targets, boolean[] enabled,
-            PidFactors[] pid, double[] tactile) {}
+            PidFactors[] pid, double[] tactile, double[][] quality) {}
 
     private final String root;
     private final String description;
@@ -83,6 +83,8 @@ public final class SimulatedRobot implements Robot {
     private final List<LiveSensor> tactileDevices;
     private final List<Joint> joints;
     private final List<Sensor> tactiles;
+    private final List<LiveSensor> qualityDevices = new ArrayList<>();
+    private final List<Sensor> qualities;
     private final CommandMailbox mailbox;
     private final StepClock clock;
     private volatile Snapshot snapshot;
@@ -107,6 +109,21 @@ public final class SimulatedRobot implements Robot {
                     () -> snapshot.tactile()[index]));
         }
         this.tactiles = List.copyOf(ts);
+        List<Sensor> qs = new ArrayList<>();
+        for (LiveSensor s : world.devices().sensors().values()) {
+            if (s.type().equals("graspquality")) {
+                int index = qualityDevices.size();
+                qualityDevices.add(s);
+                for (int v = 0; v < s.values().length; v++) {
+                    int value = v;
+                    qs.add(new BasicSensor(s.name() + "/"
+                            + org.graspsim.sim.devices.GraspQualitySensor.VALUE_NAMES[v],
+                            s.name(), v == 1 || v == 3 ? "" : "1",
+                            () -> snapshot.quality()[index][value]));
+                }
+            }
+        }
+        this.qualities = List.copyOf(qs);
         this.snapshot = capture(world.simulator().time());
         world.simulator().addListener(StepPhase.USER_HOOK, (sim, dt) -> onStep(sim.time()));
     }
@@ -315,7 +332,11 @@ public final class SimulatedRobot implements Robot {
         for (int i = 0; i < tactile.length; i++) {
             tactile[i] = tactileDevices.get(i).value();
         }
-        return new Snapshot(time, angles, targets, enabled, pid, tactile);
+        double[][] quality = new double[qualityDevices.size()][];
+        for (int i = 0; i < quality.length; i++) {
+            quality[i] = qualityDevices.get(i).values();
+        }
+        return new Snapshot(time, angles, targets, enabled, pid, tactile, quality);
     }
 
     private static double jointValue(PhysicsJoint j) {
@@ -356,6 +377,11 @@ public final class SimulatedRobot implements Robot {
     @Override
     public List<Sensor> tactileSensors() {
         return tactiles;
+    }
+
+    @Override
+    public List<Sensor> qualitySensors() {
+        return qualities;
     }
 
     @Override

@@ -16,6 +16,9 @@ import org.graspsim.control.TrapezoidalProfile;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.Problem;
 import org.graspsim.core.math.Vec3;
+import org.graspsim.grasp.FrictionCone;
+import org.graspsim.grasp.GraspAnalysis;
+import org.graspsim.grasp.GraspProbe;
 import org.graspsim.physics.PhysicsBody;
 import org.graspsim.physics.PhysicsJoint;
 import org.graspsim.physics.PhysicsWorld;
@@ -110,6 +113,9 @@ final class DeviceFactory {
         if (type.equals("tactile") || type.equals("tactilearray")) {
             return tactile(d, p);
         }
+        if (type.equals("graspquality")) {
+            return graspQuality(d, p);
+        }
         PhysicsJoint j = theJoint(d, p);
         Conditioning c = conditioning(p);
         if (j == null || c == null) {
@@ -121,6 +127,73 @@ final class DeviceFactory {
             default -> JointSensor.Quantity.POSITION;
         };
         return Optional.of(new JointSensor(d.name(), type, j, q, new SignalConditioning(c)));
+    }
+
+    /**
+     * A grasp-quality sensor: {@code object} the analysed body (a full body name, or one relative
+     * to the declaring instance; default its own body), {@code edges} friction cone edges
+     * (default 8), {@code every} steps between evaluations (default 1), {@code linf} also the L∞
+     * epsilon (default false).
+     */
+    private Optional<LiveSensor> graspQuality(DevicePlan d, Params p) {
+        Map<String, String> refs = d.spec().refs();
+        String objectName = refs.get("object");
+        String object;
+        if (objectName == null) {
+            object = d.body().orElse(null);
+            if (object == null) {
+                p.error("graspquality sensor '" + d.spec().name() + "' needs object=\"BODY\":"
+                        + " its prototype has no body of its own");
+                return Optional.empty();
+            }
+        } else if (physics.body(objectName).isEmpty()
+                && physics.body(d.owner() + "/" + objectName).isPresent()) {
+            object = d.owner() + "/" + objectName;
+        } else {
+            object = objectName;
+        }
+        int edges = intRef(refs, "edges", FrictionCone.DEFAULT_EDGES, FrictionCone.MIN_EDGES,
+                FrictionCone.MAX_EDGES, p);
+        int every = intRef(refs, "every", 1, 1, 1_000_000, p);
+        String linfText = refs.getOrDefault("linf", "false").strip();
+        if (!linfText.equals("true") && !linfText.equals("false")) {
+            p.error("linf of '" + d.spec().name() + "' must be true or false, was '" + linfText
+                    + "'");
+            return Optional.empty();
+        }
+        if (edges < 0 || every < 0) {
+            return Optional.empty();
+        }
+        boolean linf = linfText.equals("true");
+        try {
+            GraspProbe probe = GraspProbe.of(physics, object,
+                    "object of graspquality sensor '" + d.spec().name() + "'");
+            return Optional.of(new GraspQualitySensor(d.name(), probe,
+                    new GraspAnalysis(edges, linf, GraspAnalysis.DEFAULT_LINF_CAP), every, linf));
+        } catch (org.graspsim.core.InputException e) {
+            p.error(e.getMessage());
+            return Optional.empty();
+        }
+    }
+
+    /** An integer attribute in [min, max], or the default; -1 after an error. */
+    private static int intRef(Map<String, String> refs, String key, int dflt, int min, int max,
+            Params p) {
+        String text = refs.get(key);
+        if (text == null) {
+            return dflt;
+        }
+        try {
+            int v = Integer.parseInt(text.strip());
+            if (v >= min && v <= max) {
+                return v;
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        p.error(key + " of '" + p.spec().name() + "' must be an integer " + min + ".." + max
+                + ", was '" + text + "'");
+        return -1;
     }
 
     /** smoothing (thesis 6.3), scale, offset, range; null after an error. */
