@@ -56,6 +56,18 @@ public interface BodyProbe {
      */
     Vec3 up();
 
+    /**
+     * The grasp of a body by every non-static body touching it, evaluated now (org.graspsim.grasp:
+     * 8-edge friction cones, L1 only).
+     *
+     * @param body the name
+     * @return the qualities
+     * @throws UnsupportedOperationException where there is no physics (the mock)
+     */
+    default org.graspsim.grasp.GraspQuality grasp(String body) {
+        throw new UnsupportedOperationException("grasp qualities need the simulator");
+    }
+
     /** How far apart two surfaces may be and still count as touching, cm. */
     double TOUCH_DISTANCE = 0.05;
 }

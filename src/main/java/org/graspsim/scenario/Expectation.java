@@ -10,7 +10,7 @@ import org.graspsim.core.SourceLocation;
  * gets a fresh {@link Evaluation}, which sees every step and gives the result at the end.
  */
 public sealed interface Expectation
-        permits Lifted, Held, Turned, RestsOn, PassedThrough {
+        permits Lifted, Held, Turned, RestsOn, PassedThrough, ForceClosure, Epsilon {
     /**
      * Where it is written.
      *
@@ -61,6 +61,16 @@ public sealed interface Expectation
          * @param probe the bodies
          */
         default void afterStep(BodyProbe probe) {}
+
+        /**
+         * Sees the world after a step, knowing which marks were reached.
+         *
+         * @param probe the bodies
+         * @param marks the marks taken so far
+         */
+        default void afterStep(BodyProbe probe, Marks marks) {
+            afterStep(probe);
+        }
 
         /**
          * The result at the end of the run.

@@ -30,6 +30,16 @@ public final class Marks {
     }
 
     /**
+     * Whether a mark was taken.
+     *
+     * @param mark the mark's name
+     * @return true once the scenario has passed it
+     */
+    public boolean reached(String mark) {
+        return poses.containsKey(mark);
+    }
+
+    /**
      * A body's pose at a mark.
      *
      * @param mark the mark's name

@@ -32,10 +32,12 @@ public final class ScenarioReader {
             Map.entry("held", Set.of("body", "by", "since", "maxMove")),
             Map.entry("turned", Set.of("body", "relativeTo", "since", "min")),
             Map.entry("restsOn", Set.of("body", "on", "maxSpeed")),
-            Map.entry("passedThrough", Set.of("body", "plate", "axis", "halfWidth")));
+            Map.entry("passedThrough", Set.of("body", "plate", "axis", "halfWidth")),
+            Map.entry("forceClosure", Set.of("body", "since")),
+            Map.entry("epsilon", Set.of("body", "min")));
     private static final List<String> PHASES = List.of("move", "wait", "mark");
     private static final List<String> CHECKS = List.of("lifted", "held", "turned", "restsOn",
-            "passedThrough");
+            "passedThrough", "forceClosure", "epsilon");
 
     private final List<Problem> problems = new ArrayList<>();
     private final Set<String> marks = new HashSet<>();
@@ -218,6 +220,19 @@ public final class ScenarioReader {
                         ? Optional.of(new PassedThrough(body.get(), plate.get(), axis.get(),
                                 half.get(), w))
                         : Optional.empty();
+            }
+            case "forceClosure" -> {
+                var body = required(e, "body");
+                var since = mark(e);
+                return body.isPresent() && since.isPresent()
+                        ? Optional.of(new ForceClosure(body.get(), since.get(), w))
+                        : Optional.empty();
+            }
+            case "epsilon" -> {
+                var body = required(e, "body");
+                var min = required(e, "min").flatMap(v -> number(e, "min", v));
+                return body.isPresent() && min.isPresent()
+                        ? Optional.of(new Epsilon(body.get(), min.get(), w)) : Optional.empty();
             }
             default -> {
                 problem(w, "unknown criterion <" + e.name() + "> in <expect>; valid: "

@@ -101,7 +101,7 @@ public final class ScenarioRunner {
                 setTargets(targets, from, (double) k / n);
                 rig.step();
                 steps++;
-                probe.ifPresent(p -> evaluations.forEach(e -> e.afterStep(p)));
+                probe.ifPresent(p -> evaluations.forEach(e -> e.afterStep(p, marks)));
                 if (steps % sampleEvery == 0) {
                     sample(probe);
                 }

@@ -76,7 +76,20 @@ final class SimulatedRig implements Rig {
     }
 
     /** The probe over the physics world (read on the stepping thread). */
-    private record WorldProbe(PhysicsWorld physics, Vec3 gravity) implements BodyProbe {
+    private record WorldProbe(PhysicsWorld physics, Vec3 gravity,
+            java.util.Map<String, org.graspsim.grasp.GraspProbe> grasps) implements BodyProbe {
+        WorldProbe(PhysicsWorld physics, Vec3 gravity) {
+            this(physics, gravity, new java.util.HashMap<>());
+        }
+
+        @Override
+        public org.graspsim.grasp.GraspQuality grasp(String name) {
+            org.graspsim.grasp.GraspProbe g = grasps.computeIfAbsent(name,
+                    n -> org.graspsim.grasp.GraspProbe.of(physics, n, "scenario criterion"));
+            return new org.graspsim.grasp.GraspAnalysis(8, false, 1).evaluate(g.contacts(0),
+                    g.centreOfMass(), g.characteristicLength());
+        }
+
         @Override
         public Set<String> bodies() {
             return physics.bodies().keySet();
