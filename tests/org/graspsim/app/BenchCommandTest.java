@@ -33,7 +33,8 @@ class BenchCommandTest {
         List<String> lines = Files.readAllLines(dir.resolve("bench.csv"));
         assertEquals("metric,value,unit", lines.get(0));
         for (String metric : List.of("steps_per_second_free", "steps_per_second_contact",
-                "overhead_fraction", "mesh_100k_load_seconds", "recording_10min_memory_mb")) {
+                "overhead_fraction", "mesh_100k_load_seconds", "grasp_quality_ms",
+                "recording_10min_memory_mb")) {
             assertTrue(lines.stream().anyMatch(l -> l.startsWith(metric + ",")), metric);
         }
         double overhead = lines.stream().filter(l -> l.startsWith("overhead_fraction,"))

@@ -73,6 +73,9 @@ public final class Benchmark {
                 "the same compiled world stepped with bare stepSimulation calls"));
         out.add(new Metric("mesh_100k_load_seconds", meshSeconds(), "s",
                 "read + mass properties + convexity + 64-point hull of a 100,000-triangle OFF"));
+        out.add(new Metric("grasp_quality_ms",
+                org.graspsim.grasp.GraspBenchmark.medianMillis(10, Math.max(5, settings.runs() * 5)),
+                "ms", "one L1 grasp evaluation: 20 contacts x 8 friction cone edges, 6-D hull"));
         out.add(new Metric("recording_10min_memory_mb", recordingMemory(), "MB",
                 "heap growth while writing " + settings.recordingSeconds() + " s at 500 Hz"));
         return out;

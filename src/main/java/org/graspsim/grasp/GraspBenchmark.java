@@ -1,0 +1,56 @@
+package org.graspsim.grasp;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Random;
+import org.graspsim.core.math.Vec3;
+
+/**
+ * The benchmark's grasp-quality figure: one L1 evaluation (wrenches, 6-D hull, epsilon, volume,
+ * rank) of 20 contacts with 8-edge friction cones on an ellipsoid of half-axes 3, 2, 1.5 cm
+ * (fixed seed, normals tilted up to about 17° from the inward direction, μ 0.5).
+ */
+public final class GraspBenchmark {
+    /** the contact count measured */
+    public static final int CONTACTS = 20;
+
+    private GraspBenchmark() {
+    }
+
+    /**
+     * Times evaluations after a warm-up.
+     *
+     * @param warmup evaluations first, not timed
+     * @param runs timed evaluations
+     * @return the median wall time of one evaluation, ms
+     */
+    public static double medianMillis(int warmup, int runs) {
+        Random rnd = new Random(17);
+        List<GraspContact> cs = new ArrayList<>();
+        for (int i = 0; i < CONTACTS; i++) {
+            Vec3 u = new Vec3(rnd.nextGaussian(), rnd.nextGaussian(), rnd.nextGaussian())
+                    .normalized();
+            Vec3 tilt = new Vec3(rnd.nextGaussian(), rnd.nextGaussian(), rnd.nextGaussian())
+                    .times(0.3);
+            cs.add(new GraspContact("finger", new Vec3(3 * u.x(), 2 * u.y(), 1.5 * u.z()),
+                    u.times(-1).plus(tilt).normalized(), 0.5, 0));
+        }
+        GraspAnalysis a = new GraspAnalysis(FrictionCone.DEFAULT_EDGES, false, 1);
+        double sink = 0;
+        for (int i = 0; i < warmup; i++) {
+            sink += a.evaluate(cs, Vec3.ZERO, 3).epsilonL1();
+        }
+        double[] ms = new double[Math.max(1, runs)];
+        for (int i = 0; i < ms.length; i++) {
+            long t0 = System.nanoTime();
+            sink += a.evaluate(cs, Vec3.ZERO, 3).epsilonL1();
+            ms[i] = (System.nanoTime() - t0) / 1e6;
+        }
+        if (Double.isNaN(sink)) {
+            throw new IllegalStateException("grasp benchmark: epsilon is NaN");
+        }
+        Arrays.sort(ms);
+        return ms[ms.length / 2];
+    }
+}
