@@ -14,7 +14,7 @@ public final class Experiments {
      */
     public static List<Experiment> all() {
         return List.of(new StepResponseExperiment(), new ArmSwingExperiment(),
-                new SpeedExperiment(), new GraspSlipExperiment(),
+                new SpeedExperiment(), new GraspSlipExperiment(), new GraspQualityExperiment(),
                 ScenarioExperiment.named("grasp-lift", "Grasp and lift each of the four objects"
                         + " and hold it (thesis 7.3.1, fig. 7.14)"),
                 ScenarioExperiment.named("stack", "Put the cube onto the small cylinder block"
