@@ -27,7 +27,7 @@ import picocli.CommandLine.Spec;
             "Mouse: left on an object drags it in the image plane, elsewhere orbits; right or"
                 + " middle pans; wheel zooms. Keys: W A S D Q E fly, arrows orbit, + - zoom,"
                 + " R reset view, TAB switch view, V split screen, F wireframe, C contacts,"
-                + " X force arrows, O rendering on/off, SPACE run/pause, N single step,"
+                + " X force arrows, G friction cones, O rendering on/off, SPACE run/pause, N single step,"
                 + " T real time on/off, ESC quit.",
             "Exit code 0 when the window is closed, 2 for bad input, when there is no display"
                 + " (use 'graspsim run WORLD.xml --duration S' instead), or when the"
@@ -124,6 +124,7 @@ final class GuiCommand implements Callable<Integer> {
             case CONTACTS -> o.contacts();
             case FORCES -> o.forces();
             case RENDERING -> o.rendering();
+            case CONES -> o.cones();
         };
     }
 
@@ -143,6 +144,7 @@ final class GuiCommand implements Callable<Integer> {
                     case CONTACTS -> o.toggleContacts();
                     case FORCES -> o.toggleForces();
                     case RENDERING -> o.toggleRendering();
+                    case CONES -> o.toggleCones();
                 });
             }
         };

@@ -60,6 +60,9 @@ final class ScreenshotCommand implements Callable<Integer> {
     @Option(names = "--forces", description = "with --contacts: force arrows along the normals")
     private boolean forces;
 
+    @Option(names = "--cones", description = "with --contacts: the friction cones (8 edges)")
+    private boolean cones;
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
@@ -79,7 +82,7 @@ final class ScreenshotCommand implements Callable<Integer> {
                 Optional.empty());
         Camera first = explicit.orElseGet(() -> Camera.of(w.config().camera()));
         List<Camera> cameras = List.of(first, first.turned(90));
-        ViewOptions options = new ViewOptions(split, wireframe, contacts, forces, true);
+        ViewOptions options = new ViewOptions(split, wireframe, contacts, forces, true, cones);
         BufferedImage image;
         try (OffscreenRenderer r = OffscreenRenderer.open(w, wh[0], wh[1])) {
             image = r.render(snapshot, cameras, options);

@@ -127,7 +127,7 @@ final class ControlPanel {
         JPanel row = new JPanel();
         row.add(new JLabel("View:"));
         String[] labels = {"split screen", "wireframe", "contact points", "force arrows",
-            "rendering"};
+            "rendering", "friction cones"};
         for (ViewSwitches.Switch s : ViewSwitches.Switch.values()) {
             javax.swing.JCheckBox box = new javax.swing.JCheckBox(labels[s.ordinal()], v.isOn(s));
             box.addActionListener(e -> v.set(s, box.isSelected()));

@@ -17,7 +17,9 @@ public interface ViewSwitches {
         /** Contact force arrows. */
         FORCES,
         /** Rendering at all (off: the simulation runs on, undrawn). */
-        RENDERING
+        RENDERING,
+        /** Friction cones at the contact points. */
+        CONES
     }
 
     /**

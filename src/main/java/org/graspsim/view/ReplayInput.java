@@ -5,6 +5,7 @@ import static org.lwjgl.glfw.GLFW.GLFW_KEY_DOWN;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_END;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_ESCAPE;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_F;
+import static org.lwjgl.glfw.GLFW.GLFW_KEY_G;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_HOME;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_LEFT;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_PAGE_DOWN;
@@ -27,7 +28,7 @@ import java.util.List;
  * (or shift and the left) pans, the wheel zooms. Keys: SPACE play/pause, LEFT and RIGHT one
  * frame back or on, PAGE UP and PAGE DOWN ten frames, HOME and END the first and last frame, UP
  * and DOWN twice or half the speed; W A S D Q E fly, + - zoom, R reset the view, TAB the view
- * the keys move; V split screen, F wireframe, C contacts, X force arrows; ESC closes.
+ * the keys move; V split screen, F wireframe, C contacts, X force arrows, G friction cones; ESC closes.
  */
 public final class ReplayInput implements WindowInput {
     /** The time slider's height, screen units. */
@@ -174,6 +175,7 @@ public final class ReplayInput implements WindowInput {
             case GLFW_KEY_F -> options = options.toggleWireframe();
             case GLFW_KEY_C -> options = options.toggleContacts();
             case GLFW_KEY_X -> options = options.toggleForces();
+            case GLFW_KEY_G -> options = options.toggleCones();
             default -> {
                 // other keys do nothing
             }

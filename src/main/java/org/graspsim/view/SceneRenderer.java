@@ -101,6 +101,8 @@ final class SceneRenderer implements AutoCloseable {
     static final int SPLIT_GAP = 2;
 
     private final Map<String, Prototype> prototypes = new HashMap<>();
+    /** drawn length of a friction cone's edges, cm */
+    private static final double CONE_CM = 1.5;
     private final Palette palette;
     private final Map<Shape, Integer> lists = new HashMap<>();
     private int contactList;
@@ -187,6 +189,9 @@ final class SceneRenderer implements AutoCloseable {
         glDisable(GL_LIGHTING);
         if (options.contacts()) {
             drawContacts(snapshot.contacts(), options.forces());
+            if (options.cones()) {
+                drawCones(snapshot);
+            }
         }
     }
 
@@ -275,6 +280,47 @@ final class SceneRenderer implements AutoCloseable {
             glLineWidth(1);
         }
         glEnable(GL_DEPTH_TEST);
+    }
+
+    /**
+     * The linearised friction cone at each contact point: 8 edges n + μ(cos θ t1 + sin θ t2)
+     * scaled to {@value #CONE_CM} cm along the contact normal, and the ring joining their ends;
+     * μ is the product of the two bodies' materials' friction, limited to 10, as the engine
+     * combines it.
+     */
+    private void drawCones(org.graspsim.sim.SceneSnapshot snapshot) {
+        glDisable(GL_DEPTH_TEST);
+        Colour c = Palette.FORCE;
+        glColor3d(c.r(), c.g(), c.b());
+        glLineWidth(1);
+        for (ContactPoint cp : snapshot.contacts()) {
+            double mu = Math.min(10, friction(snapshot, cp.bodyA()) * friction(snapshot,
+                    cp.bodyB()));
+            Vec3 n = cp.normal().length() > 0 ? cp.normal().normalized() : Vec3.Y;
+            java.util.List<Vec3> edges = org.graspsim.grasp.FrictionCone.edges(n, mu,
+                    org.graspsim.grasp.FrictionCone.DEFAULT_EDGES);
+            Vec3 a = cp.position();
+            glBegin(GL_LINES);
+            for (Vec3 e : edges) {
+                Vec3 end = a.plus(e.times(CONE_CM / e.length()));
+                glVertex3d(a.x(), a.y(), a.z());
+                glVertex3d(end.x(), end.y(), end.z());
+            }
+            for (int j = 0; j < edges.size() && edges.size() > 1; j++) {
+                Vec3 p = a.plus(edges.get(j).times(CONE_CM / edges.get(j).length()));
+                Vec3 q = edges.get((j + 1) % edges.size());
+                q = a.plus(q.times(CONE_CM / q.length()));
+                glVertex3d(p.x(), p.y(), p.z());
+                glVertex3d(q.x(), q.y(), q.z());
+            }
+            glEnd();
+        }
+        glEnable(GL_DEPTH_TEST);
+    }
+
+    private double friction(org.graspsim.sim.SceneSnapshot snapshot, String body) {
+        return snapshot.body(body).map(b -> prototypes.get(b.prototype()))
+                .map(p -> p.material().friction()).orElse(0.0);
     }
 
     private int list(Shape shape) {

@@ -10,9 +10,27 @@ package org.graspsim.view;
  *     contact force
  * @param rendering whether to draw at all: off saves the drawing time while the simulation
  *     runs on (thesis 4.1.8)
+ * @param cones the linearised friction cone (8 edges, half-angle atan μ, μ the product of the two
+ *     bodies' materials' friction as the engine combines it) at each contact point, along its
+ *     normal, 1.5 cm long; drawn only while contacts are shown
  */
 public record ViewOptions(
-        boolean split, boolean wireframe, boolean contacts, boolean forces, boolean rendering) {
+        boolean split, boolean wireframe, boolean contacts, boolean forces, boolean rendering,
+        boolean cones) {
+    /**
+     * Options without friction cones.
+     *
+     * @param split two views
+     * @param wireframe outlines only
+     * @param contacts contact spheres
+     * @param forces force arrows
+     * @param rendering drawing at all
+     */
+    public ViewOptions(boolean split, boolean wireframe, boolean contacts, boolean forces,
+            boolean rendering) {
+        this(split, wireframe, contacts, forces, rendering, false);
+    }
+
     /** One solid view, no contacts, rendering on. */
     public static final ViewOptions DEFAULT = new ViewOptions(false, false, false, false, true);
 
@@ -22,7 +40,7 @@ public record ViewOptions(
      * @return the options with split flipped
      */
     public ViewOptions toggleSplit() {
-        return new ViewOptions(!split, wireframe, contacts, forces, rendering);
+        return new ViewOptions(!split, wireframe, contacts, forces, rendering, cones);
     }
 
     /**
@@ -31,7 +49,7 @@ public record ViewOptions(
      * @return the options with wireframe flipped
      */
     public ViewOptions toggleWireframe() {
-        return new ViewOptions(split, !wireframe, contacts, forces, rendering);
+        return new ViewOptions(split, !wireframe, contacts, forces, rendering, cones);
     }
 
     /**
@@ -40,7 +58,7 @@ public record ViewOptions(
      * @return the options with contacts flipped
      */
     public ViewOptions toggleContacts() {
-        return new ViewOptions(split, wireframe, !contacts, forces, rendering);
+        return new ViewOptions(split, wireframe, !contacts, forces, rendering, cones);
     }
 
     /**
@@ -49,7 +67,7 @@ public record ViewOptions(
      * @return the options with forces flipped
      */
     public ViewOptions toggleForces() {
-        return new ViewOptions(split, wireframe, contacts, !forces, rendering);
+        return new ViewOptions(split, wireframe, contacts, !forces, rendering, cones);
     }
 
     /**
@@ -58,6 +76,15 @@ public record ViewOptions(
      * @return the options with rendering flipped
      */
     public ViewOptions toggleRendering() {
-        return new ViewOptions(split, wireframe, contacts, forces, !rendering);
+        return new ViewOptions(split, wireframe, contacts, forces, !rendering, cones);
+    }
+
+    /**
+     * Toggles friction cones (drawn only while contacts are shown).
+     *
+     * @return the options with cones flipped
+     */
+    public ViewOptions toggleCones() {
+        return new ViewOptions(split, wireframe, contacts, forces, rendering, !cones);
     }
 }

@@ -4,6 +4,7 @@ import static org.lwjgl.glfw.GLFW.GLFW_KEY_C;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_DOWN;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_ESCAPE;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_F;
+import static org.lwjgl.glfw.GLFW.GLFW_KEY_G;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_LEFT;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_N;
 import static org.lwjgl.glfw.GLFW.GLFW_KEY_O;
@@ -32,7 +33,7 @@ import org.graspsim.sim.SimulationRunner;
  * anything else orbits the view; the right or middle button (or shift and the left) pans; the
  * wheel zooms. Keys: W A S D fly, Q E down and up, arrows orbit, + and - zoom, R resets the
  * view, TAB picks the view the keys move in split screen; V split screen, F wireframe, C contact
- * points, X force arrows, O rendering on or off; SPACE runs or pauses, N single-steps, T real
+ * points, X force arrows, G friction cones, O rendering on or off; SPACE runs or pauses, N single-steps, T real
  * time on or off; ESC closes.
  */
 public final class ViewerInput implements WindowInput {
@@ -155,6 +156,7 @@ public final class ViewerInput implements WindowInput {
             case GLFW_KEY_F -> changeOptions(ViewOptions::toggleWireframe);
             case GLFW_KEY_C -> changeOptions(ViewOptions::toggleContacts);
             case GLFW_KEY_X -> changeOptions(ViewOptions::toggleForces);
+            case GLFW_KEY_G -> changeOptions(ViewOptions::toggleCones);
             case GLFW_KEY_O -> changeOptions(ViewOptions::toggleRendering);
             case GLFW_KEY_SPACE -> runner.setRunning(!runner.snapshot().status().running());
             case GLFW_KEY_N -> runner.stepOnce();
