@@ -108,10 +108,10 @@ public final class GraspQualityExperiment implements Experiment {
                         1.1 + dx));
         try {
             Path dir = Files.createTempDirectory("grasp-quality");
+            dir.toFile().deleteOnExit(); // registered first: deleted after the file
             Path f = dir.resolve("variant.xml");
             Files.writeString(f, t);
             f.toFile().deleteOnExit();
-            dir.toFile().deleteOnExit();
             return f;
         } catch (IOException e) {
             throw new UncheckedIOException(e);
