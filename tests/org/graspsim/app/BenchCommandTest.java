@@ -44,6 +44,10 @@ class BenchCommandTest {
                     .orElseThrow();
             assertTrue(overhead >= 0 && overhead < 1, "a fraction: " + overhead);
         }
+        for (String metric : List.of("mesh_100k_load_seconds", "grasp_quality_ms", "ik_solve_ms",
+                "recording_10min_memory_mb")) {
+            assertTrue(lines.stream().anyMatch(l -> l.startsWith(metric + ",")), metric);
+        }
         for (String metric : List.of("mesh_100k_load_seconds", "recording_10min_memory_mb")) {
             assertTrue(lines.stream().anyMatch(l -> l.startsWith(metric + ",,")), metric);
         }

@@ -18,6 +18,7 @@ import picocli.CommandLine.Command;
             ImportMeshCommand.class, TeleopCommand.class, BenchCommand.class,
             ExperimentCommand.class, ScenarioCommand.class, PanelCommand.class,
             IkCommand.class,
+            GraspCommand.class,
             CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
     /** Exit code for success. */

@@ -322,6 +322,31 @@ public abstract class PhysicsWorld {
     }
 
     /**
+     * The friction coefficient the engine uses at contacts between two bodies: both engines
+     * combine the two materials' coefficients (set as 32-bit floats) as their product, limited
+     * to 10 (Bullet's {@code calculateCombinedFriction}); this is the value the manifold points
+     * carry.
+     *
+     * @param bodyA a body's name
+     * @param bodyB the other body's name
+     * @return the combined coefficient (dimensionless)
+     * @throws IllegalArgumentException for an unknown body
+     */
+    public double combinedFriction(String bodyA, String bodyB) {
+        float product = (float) knownBody(bodyA).plan().prototype().material().friction()
+                * (float) knownBody(bodyB).plan().prototype().material().friction();
+        return Math.max(-10f, Math.min(10f, product));
+    }
+
+    private PhysicsBody knownBody(String name) {
+        PhysicsBody b = bodies.get(name);
+        if (b == null) {
+            throw new IllegalArgumentException("no body '" + name + "' in the physics world");
+        }
+        return b;
+    }
+
+    /**
      * The bodies a body touches in the last step: those sharing a contact point with it whose
      * surfaces are at most {@code maxDistance} apart.
      *

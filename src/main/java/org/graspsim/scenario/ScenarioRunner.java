@@ -112,7 +112,7 @@ public final class ScenarioRunner {
                 setPath(pathJoints, path, k - 1);
                 rig.step();
                 steps++;
-                probe.ifPresent(p -> evaluations.forEach(e -> e.afterStep(p)));
+                probe.ifPresent(p -> evaluations.forEach(e -> e.afterStep(p, marks)));
                 if (steps % sampleEvery == 0) {
                     sample(probe);
                 }
