@@ -97,6 +97,13 @@
     </dependency>
 
     <dependency>
+      <!-- sweeps on a cluster (org.graspsim.sweep.cluster): Apache 2.0, one jar, no dependencies -->
+      <groupId>com.hazelcast</groupId>
+      <artifactId>hazelcast</artifactId>
+      <version>5.7.0</version>
+    </dependency>
+
+    <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <scope>test</scope>

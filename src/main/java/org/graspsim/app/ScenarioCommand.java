@@ -50,6 +50,13 @@ final class ScenarioCommand implements Callable<Integer> {
             description = "where to write (default: experiments/scenario-NAME)")
     private Path out;
 
+    @Option(names = "--set", paramLabel = "PATH=V",
+            description = "change the scenario or its world before it runs, as a sweep's"
+                    + " variant does (docs/sweep-format.md): PATH=V, PATH+=V or PATH*=V, e.g."
+                    + " 'prototype[cube].mass*=1.2', 'instance[cube].position.x+=0.5',"
+                    + " 'timestep=0.001'; repeatable, applied in order")
+    private java.util.List<String> set = new java.util.ArrayList<>();
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
@@ -70,8 +77,10 @@ final class ScenarioCommand implements Callable<Integer> {
         String name = ScenarioReader.read(file).name();
         Path dir = out != null ? out : Path.of("experiments", "scenario-" + name);
         PrintWriter o = spec.commandLine().getOut();
+        org.graspsim.sweep.Changes changes = new org.graspsim.sweep.Changes(set.stream()
+                .map(org.graspsim.sweep.Change::parse).toList());
         ScenarioExperiment e = ScenarioExperiment.file(file, target, Optional.ofNullable(record),
-                every);
+                every, changes);
         Path parent = file.toAbsolutePath().getParent();
         Outcome outcome = ExperimentCommand.execute(e, new ExperimentSettings(quick, dir, parent,
                 parent), o);

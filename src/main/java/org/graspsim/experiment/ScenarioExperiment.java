@@ -11,6 +11,7 @@ import java.util.Optional;
 import java.util.stream.Stream;
 import org.graspsim.scenario.CheckResult;
 import org.graspsim.scenario.Scenario;
+import org.graspsim.scenario.ScenarioEdit;
 import org.graspsim.scenario.ScenarioReader;
 import org.graspsim.scenario.ScenarioResult;
 import org.graspsim.scenario.Rig;
@@ -40,15 +41,17 @@ public final class ScenarioExperiment implements Experiment {
     private final Target target;
     private final Optional<Path> record;
     private final int every;
+    private final ScenarioEdit edit;
 
     private ScenarioExperiment(String name, String title, Optional<Path> file, Target target,
-            Optional<Path> record, int every) {
+            Optional<Path> record, int every, ScenarioEdit edit) {
         this.name = name;
         this.title = title;
         this.file = file;
         this.target = target;
         this.record = record;
         this.every = every;
+        this.edit = edit;
     }
 
     /**
@@ -60,7 +63,7 @@ public final class ScenarioExperiment implements Experiment {
      */
     static ScenarioExperiment named(String name, String title) {
         return new ScenarioExperiment(name, title, Optional.empty(), Target.SIMULATOR,
-                Optional.empty(), 1);
+                Optional.empty(), 1, ScenarioEdit.NONE);
     }
 
     /**
@@ -74,8 +77,23 @@ public final class ScenarioExperiment implements Experiment {
      */
     public static ScenarioExperiment file(Path file, Target target, Optional<Path> record,
             int every) {
+        return file(file, target, record, every, ScenarioEdit.NONE);
+    }
+
+    /**
+     * One scenario file with changes to it and its world ({@code graspsim scenario --set}).
+     *
+     * @param file the scenario file
+     * @param target simulator or mock
+     * @param record a log to record the simulator's steps into (ignored on the mock)
+     * @param every record every Nth step (&ge; 1)
+     * @param edit the changes
+     * @return the experiment, named "scenario"
+     */
+    public static ScenarioExperiment file(Path file, Target target, Optional<Path> record,
+            int every, ScenarioEdit edit) {
         return new ScenarioExperiment("scenario", "Scenario " + file, Optional.of(file), target,
-                record, every);
+                record, every, edit);
     }
 
     @Override
@@ -121,11 +139,12 @@ public final class ScenarioExperiment implements Experiment {
                             + "-*.xml exists");
             return;
         }
-        List<Scenario> scenarios = files.stream().map(ScenarioReader::read).toList();
+        List<Scenario> scenarios = files.stream().map(ScenarioReader::read)
+                .map(edit::scenario).toList();
         for (Scenario s : scenarios) {
             ScenarioResult result;
             try (Rig rig = target == Target.MOCK ? Rig.mock(s)
-                    : Rig.simulated(s, record, every)) {
+                    : Rig.simulated(s, edit, record, every)) {
                 run.progress("%s on the %s, %.1f simulated s", s.name(),
                         target == Target.MOCK ? "mock" : "simulator", s.duration(run.quick()));
                 result = ScenarioRunner.run(s, rig, run.quick(), line -> run.progress("%s",

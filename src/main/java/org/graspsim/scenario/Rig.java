@@ -93,7 +93,24 @@ public interface Rig extends AutoCloseable {
      * @throws org.graspsim.core.InputException if the world or a robot root is broken
      */
     static Rig simulated(Scenario scenario, Optional<Path> record, int every) {
-        SimulatedWorld world = SimulatedWorld.load(scenario.world());
+        return simulated(scenario, ScenarioEdit.NONE, record, every);
+    }
+
+    /**
+     * A scenario's world on the simulator with changes to the parsed world (a sweep's variant),
+     * at the scenario's step length and iterations.
+     *
+     * @param scenario the scenario, already changed by {@code edit}
+     * @param edit the changes to the world description
+     * @param record a log file to record every {@code every}-th step into, if wanted
+     * @param every record every Nth step (&ge; 1)
+     * @return the rig at time 0
+     * @throws org.graspsim.core.InputException if the world, a change or a robot root is broken
+     */
+    static Rig simulated(Scenario scenario, ScenarioEdit edit, Optional<Path> record,
+            int every) {
+        SimulatedWorld world = SimulatedWorld.of(org.graspsim.world.WorldAssembler.assemble(
+                edit.world(org.graspsim.world.xml.WorldReader.read(scenario.world()))));
         world.simulator().setTimestep(scenario.stepLength());
         world.simulator().setIterations(scenario.solverIterations());
         return simulated(world, scenario.robotRoots(), record, every);

@@ -1,0 +1,177 @@
+package org.graspsim.experiment;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.graspsim.core.InputException;
+import org.graspsim.robot.Joint;
+import org.graspsim.robot.sim.SimulatedRobot;
+import org.graspsim.sim.devices.SimulatedWorld;
+
+/**
+ * One point of a chapter 7.1 experiment at given settings, for sweeps ({@code graspsim sweep}):
+ * the same procedures as {@code arm-swing} ({@link ArmSwing}), {@code grasp-slip} ({@link
+ * GraspSlip}) and {@code speed}, each run once in a fresh world at the variant's steps per second
+ * and solver iterations, with the experiment's criterion applied to that point.
+ */
+public final class SettingsTrials {
+    /** The experiments a sweep can run. */
+    public static final List<String> NAMES = List.of("arm-swing", "grasp-slip", "speed");
+
+    /**
+     * One measured value.
+     *
+     * @param name the column name, e.g. "ffj3_max_error"
+     * @param value the value in {@code unit}
+     * @param unit e.g. "deg"
+     */
+    public record Value(String name, double value, String unit) {}
+
+    /**
+     * A point's outcome.
+     *
+     * @param values the measured values, in {@link #columns} order
+     * @param passed whether the experiment's criterion holds at this point
+     * @param criterion the criterion in words
+     */
+    public record Outcome(List<Value> values, boolean passed, String criterion) {
+        /** Copies the list. */
+        public Outcome {
+            values = List.copyOf(values);
+        }
+    }
+
+    private SettingsTrials() {}
+
+    /**
+     * The values an experiment's point measures.
+     *
+     * @param experiment one of {@link #NAMES}
+     * @return the column names
+     * @throws InputException for another name
+     */
+    public static List<String> columns(String experiment) {
+        return switch (experiment) {
+            case "arm-swing" -> List.of("ffj3_max_error");
+            case "grasp-slip" -> List.of("slide_arm_still", "slide_arm_moving");
+            case "speed" -> List.of("real_time_factor_free", "real_time_factor_contact");
+            default -> throw new InputException("experiment '" + experiment + "' cannot run in"
+                    + " a sweep; valid: " + String.join(", ", NAMES) + " (the 7.3"
+                    + " manipulations run as <scenario> files)");
+        };
+    }
+
+    /**
+     * Runs one point.
+     *
+     * @param experiment one of {@link #NAMES}
+     * @param worlds the worlds directory
+     * @param timestep s; 1/timestep must be a whole number of steps per second
+     * @param iterations solver iterations
+     * @param quick the experiment's quick durations
+     * @return the outcome
+     * @throws InputException for a bad name, setting or world
+     */
+    public static Outcome run(String experiment, Path worlds, double timestep, int iterations,
+            boolean quick) {
+        columns(experiment);
+        long sps = Math.round(1 / timestep);
+        if (sps < 1 || Math.abs(1.0 / sps - timestep) > 1e-12 * timestep) {
+            throw new InputException(String.format(Locale.ROOT, "%s: the timestep %s s is not"
+                    + " a whole number of steps per second; the experiments run at 1/N s",
+                    experiment, timestep));
+        }
+        SimSettings s = new SimSettings((int) sps, iterations);
+        return switch (experiment) {
+            case "arm-swing" -> {
+                double e = ArmSwing.run(worlds.resolve("default.xml"), s).maxError();
+                yield new Outcome(List.of(new Value("ffj3_max_error", e, "deg")),
+                        e <= ArmSwingExperiment.THESIS_AT_500, "ffj3_max_error <= 0.2 deg");
+            }
+            case "grasp-slip" -> graspSlip(worlds.resolve(GraspSlipExperiment.WORLD), s, quick);
+            default -> speed(worlds, s, quick);
+        };
+    }
+
+    private static Outcome graspSlip(Path world, SimSettings s, boolean quick) {
+        double seconds = quick ? 2.0 : 6.0;
+        GraspSlip.Slide still = GraspSlip.run(world, s, seconds, false);
+        boolean arm = GraspSlip.hasArm(s.load(world));
+        double moving = arm ? GraspSlip.run(world, s, seconds, true).slide() : Double.NaN;
+        return new Outcome(List.of(new Value("slide_arm_still", still.slide(), "cm"),
+                new Value("slide_arm_moving", moving, "cm")),
+                still.held() && still.slide() < GraspSlipExperiment.HELD,
+                String.format(Locale.ROOT, "slide_arm_still < %.0f cm in %.0f s, still held",
+                        GraspSlipExperiment.HELD, seconds));
+    }
+
+    /** Steps at the thesis's settings before a speed point is measured (the JIT's warm-up). */
+    private static final int WARM_UP_STEPS = 3000;
+
+    private static Outcome speed(Path worlds, SimSettings s, boolean quick) {
+        double seconds = quick ? 1.0 : 3.0;
+        double free = realTimeFactor(worlds.resolve("default.xml"), true, s, seconds);
+        Path contactWorld = worlds.resolve(SpeedExperiment.CONTACT_WORLD);
+        double contact = Files.isRegularFile(contactWorld)
+                ? realTimeFactor(contactWorld, false, s, seconds) : Double.NaN;
+        return new Outcome(List.of(new Value("real_time_factor_free", free, "1"),
+                new Value("real_time_factor_contact", contact, "1")),
+                contact >= SpeedExperiment.REQUIRED, "real_time_factor_contact >= 0.7");
+    }
+
+    /** As {@code speed}: a warm-up at the thesis's settings, then the point's settings. */
+    private static double realTimeFactor(Path world, boolean moving, SimSettings s,
+            double seconds) {
+        SimulatedWorld w = SimSettings.THESIS.load(world);
+        SimulatedRobot hand = SimulatedRobot.attach(w, "hand");
+        List<Joint> j3 = new ArrayList<>();
+        if (moving) {
+            for (String f : List.of("FF", "MF", "RF", "LF")) {
+                j3.add(hand.requireJoint(f + "J3"));
+            }
+        }
+        step(w, j3, WARM_UP_STEPS * w.simulator().timestep());
+        s.apply(w);
+        double t0 = w.simulator().time();
+        long n0 = System.nanoTime();
+        step(w, j3, seconds);
+        double wall = (System.nanoTime() - n0) / 1e9;
+        double simulated = w.simulator().time() - t0;
+        hand.close();
+        return simulated / wall;
+    }
+
+    private static void step(SimulatedWorld w, List<Joint> j3, double seconds) {
+        int steps = StepResponse.steps(seconds, w.simulator().timestep());
+        for (int i = 0; i < steps; i++) {
+            double target = 30 + 30 * Math.sin(Math.PI * w.simulator().time());
+            for (Joint j : j3) {
+                j.target().set(target);
+            }
+            w.simulator().singleStep();
+        }
+    }
+
+    /**
+     * The bytes {@code results.csv}-style data files are written with, for a timeline: what
+     * {@code graspsim scenario} writes as {@code NAME.csv}.
+     *
+     * @param columns the header
+     * @param rows the rows
+     * @return the file's bytes (UTF-8, the platform's line separator)
+     */
+    public static byte[] csvBytes(List<String> columns, List<double[]> rows) {
+        StringBuilder b = new StringBuilder();
+        String nl = System.lineSeparator();
+        b.append(String.join(",", columns.stream().map(Csv::field).toList())).append(nl);
+        for (double[] r : rows) {
+            for (int i = 0; i < r.length; i++) {
+                b.append(i == 0 ? "" : ",").append(Csv.number(r[i]));
+            }
+            b.append(nl);
+        }
+        return b.toString().getBytes(java.nio.charset.StandardCharsets.UTF_8);
+    }
+}

@@ -1,0 +1,106 @@
+package org.graspsim.sweep;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import org.graspsim.core.InputException;
+
+/**
+ * Runs a sweep: expands its variants, skips those already in {@code results.csv} with {@code
+ * --resume}, runs the rest on an executor while appending each row as it arrives, then writes
+ * {@code report.md} and the plots from the complete results.
+ */
+public final class Sweep {
+    /**
+     * How the sweep runs.
+     *
+     * @param out the output directory
+     * @param resume whether to skip variants already in results.csv
+     * @param quick whether the quick durations apply
+     */
+    public record Options(Path out, boolean resume, boolean quick) {}
+
+    /**
+     * What came out.
+     *
+     * @param variants every variant of the sweep
+     * @param ran how many ran now
+     * @param skipped how many were already in the results
+     * @param passed how many passed (of all rows)
+     * @param errors how many could not run (of all rows)
+     */
+    public record Summary(int variants, int ran, int skipped, int passed, int errors) {}
+
+    private Sweep() {}
+
+    /**
+     * Runs a sweep.
+     *
+     * @param sweep the sweep file
+     * @param options where and how
+     * @param executor where the variants run
+     * @param err the progress bar's terminal
+     * @return the summary
+     * @throws InputException for bad input or existing results without --resume
+     * @throws InterruptedException if interrupted
+     */
+    public static Summary run(SweepFile sweep, Options options, VariantExecutor executor,
+            PrintWriter err) throws InterruptedException {
+        List<Variant> variants = Variants.expand(sweep, options.quick());
+        List<String> parameters = sweep.parameters().stream()
+                .map(SweepFile.ParameterSpec::column).toList();
+        List<String> criteria = Variants.criteria(sweep);
+        Path csv = options.out().resolve("results.csv");
+        Map<Integer, String> done = new HashMap<>();
+        if (java.nio.file.Files.exists(csv)) {
+            if (!options.resume()) {
+                throw new InputException(csv + " exists: give --resume to run only the variants"
+                        + " missing from it, or another --out");
+            }
+        }
+        List<Variant> todo;
+        try (ResultsCsv results = ResultsCsv.open(csv, parameters, criteria)) {
+            int changesAt = ResultsCsv.header(parameters, criteria).indexOf("changes");
+            for (List<String> row : ResultsCsv.rows(csv)) {
+                if (row.size() > changesAt) {
+                    done.put(Integer.parseInt(row.get(0)), row.get(changesAt));
+                }
+            }
+            for (Variant v : variants) {
+                String had = done.get(v.index());
+                if (had != null && !had.equals(v.changes().toString())) {
+                    throw new InputException(csv + ": variant " + v.index() + " was run with '"
+                            + had + "', but the sweep file now gives '" + v.changes()
+                            + "'; give another --out");
+                }
+            }
+            todo = variants.stream().filter(v -> !done.containsKey(v.index())).toList();
+            Progress progress = new Progress(err, variants.size(),
+                    variants.size() - todo.size());
+            progress.draw();
+            Thread hook = new Thread(results::close, "sweep-results-close");
+            Runtime.getRuntime().addShutdownHook(hook);
+            try {
+                executor.run(todo, (v, r) -> {
+                    results.append(v, r);
+                    progress.finished(r);
+                });
+            } finally {
+                progress.end();
+                try {
+                    Runtime.getRuntime().removeShutdownHook(hook);
+                } catch (IllegalStateException e) {
+                    // shutting down: the hook closes the file
+                }
+            }
+        }
+        SweepReport.Data data = SweepReport.Data.read(csv, parameters, criteria);
+        new SweepReport(sweep, data, executor.description(), options).write(options.out());
+        int passed = (int) data.rows().stream().filter(r -> r.status().equals("pass")).count();
+        int errors = (int) data.rows().stream().filter(r -> r.status().equals("error")).count();
+        return new Summary(variants.size(), todo.size(), variants.size() - todo.size(), passed,
+                errors);
+    }
+}
