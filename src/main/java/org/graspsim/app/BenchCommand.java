@@ -50,6 +50,27 @@ final class BenchCommand implements Callable<Integer> {
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
+    /** {@code sweep_speedup_2_workers}: 8 equal variants on 1 local worker vs 2. */
+    private Benchmark.Metric sweepSpeedup(PrintWriter o) {
+        o.println("bench: sweep of " + org.graspsim.sweep.SweepBenchmark.VARIANTS
+                + " arm-swing variants on 1 and on 2 workers");
+        o.flush();
+        try {
+            double x = org.graspsim.sweep.SweepBenchmark.speedup(
+                    freeWorld.toAbsolutePath().getParent(), quick);
+            return new Benchmark.Metric("sweep_speedup_2_workers", x, "1", String.format(
+                    Locale.ROOT, "wall time of %d equal variants, 1 worker / 2 workers (%d"
+                            + " cores, load average %.2f)",
+                    org.graspsim.sweep.SweepBenchmark.VARIANTS,
+                    Runtime.getRuntime().availableProcessors(),
+                    java.lang.management.ManagementFactory.getOperatingSystemMXBean()
+                            .getSystemLoadAverage()));
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted", e);
+        }
+    }
+
     @Override
     public Integer call() throws IOException {
         for (Path w : List.of(freeWorld, contactWorld)) {
@@ -67,7 +88,8 @@ final class BenchCommand implements Callable<Integer> {
         Benchmark.Settings s = new Benchmark.Settings(freeWorld, contactWorld,
                 quick ? 3 : runs, quick ? 1 : seconds,
                 recordingSeconds != null ? recordingSeconds : quick ? 60 : 600, scratch);
-        List<Benchmark.Metric> metrics = new Benchmark(s, o).run();
+        List<Benchmark.Metric> metrics = new java.util.ArrayList<>(new Benchmark(s, o).run());
+        metrics.add(sweepSpeedup(o));
         o.printf(Locale.ROOT, "%-32s %14s  %-4s %s%n", "metric", "value", "unit", "what");
         for (Benchmark.Metric m : metrics) {
             o.printf(Locale.ROOT, "%-32s %14.4f  %-4s %s%n", m.name(), m.value(), m.unit(),

@@ -65,6 +65,11 @@ final class SweepCommand implements Callable<Integer> {
                     + " (default: ${DEFAULT-VALUE})")
     private double waitSeconds;
 
+    @Option(names = "--port", paramLabel = "PORT", defaultValue = "5701",
+            description = "with --join: this member's port (the next free one if taken;"
+                    + " default: ${DEFAULT-VALUE})")
+    private int port;
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
@@ -83,7 +88,7 @@ final class SweepCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         Sweep.Summary s;
         try (VariantExecutor executor = cluster != null || join != null
-                ? ClusterExecutor.join(ClusterSettings.of(cluster, join, clusterName), sweep,
+                ? ClusterExecutor.join(ClusterSettings.of(cluster, join, clusterName, port), sweep,
                         waitSeconds, err)
                 : new LocalExecutor(n)) {
             s = Sweep.run(sweep, new Sweep.Options(dir, resume, quick), executor, err);

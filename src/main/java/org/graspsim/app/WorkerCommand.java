@@ -41,6 +41,11 @@ final class WorkerCommand implements Callable<Integer> {
                     + " the sweep's)")
     private Path root;
 
+    @Option(names = "--port", paramLabel = "PORT", defaultValue = "5701",
+            description = "with --join: this member's port (the next free one if taken;"
+                    + " default: ${DEFAULT-VALUE})")
+    private int port;
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
@@ -56,7 +61,7 @@ final class WorkerCommand implements Callable<Integer> {
         if (root != null && !Files.isDirectory(root)) {
             throw new InputException("--root " + root + ": no such directory");
         }
-        WorkerMember.serve(ClusterSettings.of(cluster, join, clusterName), n,
+        WorkerMember.serve(ClusterSettings.of(cluster, join, clusterName, port), n,
                 Optional.ofNullable(root), spec.commandLine().getOut());
         return Main.OK;
     }

@@ -63,6 +63,18 @@ public final class ClusterExecutor implements VariantExecutor {
         ContentBundle bundle = ContentBundle.of(sweep);
         HazelcastInstance hz = Hazelcast.newHazelcastInstance(settings.config(true, 1));
         ClusterExecutor e = new ClusterExecutor(hz, bundle, err);
+        hz.getCluster().addMembershipListener(new com.hazelcast.cluster.MembershipListener() {
+            @Override
+            public void memberAdded(com.hazelcast.cluster.MembershipEvent m) {
+                say(err, "member " + m.getMember().getAddress() + " joined");
+            }
+
+            @Override
+            public void memberRemoved(com.hazelcast.cluster.MembershipEvent m) {
+                say(err, "member " + m.getMember().getAddress() + " left; the variants it had"
+                        + " run again on the members left");
+            }
+        });
         try {
             long deadline = System.nanoTime() + (long) (waitSeconds * 1e9);
             while (e.workers().isEmpty()) {
@@ -82,6 +94,13 @@ public final class ClusterExecutor implements VariantExecutor {
         } catch (RuntimeException | InterruptedException ex) {
             e.close();
             throw ex;
+        }
+    }
+
+    private static void say(PrintWriter err, String line) {
+        synchronized (err) {
+            err.println("\nsweep: " + line);
+            err.flush();
         }
     }
 

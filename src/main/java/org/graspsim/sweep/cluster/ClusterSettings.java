@@ -22,14 +22,16 @@ import org.graspsim.core.InputException;
  * @param configFile the Hazelcast configuration, if given
  * @param members HOST or HOST:PORT of members to join, if no configuration file is given
  * @param clusterName the cluster's name with {@code --join}
+ * @param port with {@code --join}: this member's first port to try (the next ones if taken)
  */
 public record ClusterSettings(Optional<Path> configFile, List<String> members,
-        String clusterName) {
+        String clusterName, int port) {
     /** The durable executor the variants run on. */
     public static final String EXECUTOR = "graspsim-variants";
     /** The member attribute with a member's worker count. */
     public static final String WORKERS = "graspsim.workers";
-    /** The logger Hazelcast logs to (java.util.logging); kept at WARNING. */
+    /** The logger Hazelcast logs to (java.util.logging); kept to errors (graspsim says when a
+     * member joins or leaves). */
     private static final Logger HAZELCAST_LOG = Logger.getLogger("com.hazelcast");
 
     /** Copies the list. */
@@ -43,16 +45,20 @@ public record ClusterSettings(Optional<Path> configFile, List<String> members,
      * @param config {@code --cluster}, or null
      * @param join {@code --join}, or null
      * @param clusterName {@code --cluster-name}
+     * @param port {@code --port}
      * @return the settings
      * @throws InputException if neither or a missing file is given
      */
-    public static ClusterSettings of(Path config, String join, String clusterName) {
+    public static ClusterSettings of(Path config, String join, String clusterName, int port) {
+        if (port < 1 || port > 65535) {
+            throw new InputException("--port " + port + ": expected 1..65535");
+        }
         if (config != null) {
             if (!Files.isRegularFile(config)) {
                 throw new InputException("--cluster " + config + ": no such Hazelcast"
                         + " configuration file");
             }
-            return new ClusterSettings(Optional.of(config), List.of(), clusterName);
+            return new ClusterSettings(Optional.of(config), List.of(), clusterName, port);
         }
         if (join == null || join.isBlank()) {
             throw new InputException("give --cluster CONFIG.xml or --join HOST:PORT,...");
@@ -65,7 +71,7 @@ public record ClusterSettings(Optional<Path> configFile, List<String> members,
                         + " HOST:PORT");
             }
         }
-        return new ClusterSettings(Optional.empty(), members, clusterName);
+        return new ClusterSettings(Optional.empty(), members, clusterName, port);
     }
 
     /**
@@ -77,7 +83,7 @@ public record ClusterSettings(Optional<Path> configFile, List<String> members,
      * @throws InputException if the configuration file cannot be read
      */
     public Config config(boolean lite, int workers) {
-        HAZELCAST_LOG.setLevel(Level.WARNING);
+        HAZELCAST_LOG.setLevel(Level.SEVERE);
         Config c;
         if (configFile.isPresent()) {
             try {
@@ -90,7 +96,7 @@ public record ClusterSettings(Optional<Path> configFile, List<String> members,
             c = new Config();
             c.setClusterName(clusterName);
             NetworkConfig n = c.getNetworkConfig();
-            n.setPort(5701).setPortAutoIncrement(true);
+            n.setPort(port).setPortAutoIncrement(true);
             JoinConfig j = n.getJoin();
             j.getMulticastConfig().setEnabled(false);
             j.getAutoDetectionConfig().setEnabled(false);
