@@ -40,9 +40,9 @@ public record SweepFile(Path file, String name, String description, List<TargetS
      */
     public record TargetSpec(Kind kind, Path file, String experiment, Map<String, String> vars,
             SourceLocation where) {
-        /** Copies the map. */
+        /** Copies the map, keeping its order. */
         public TargetSpec {
-            vars = Map.copyOf(new java.util.LinkedHashMap<>(vars));
+            vars = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(vars));
         }
 
         /**
