@@ -55,9 +55,13 @@ final class BenchCommand implements Callable<Integer> {
         o.println("bench: sweep of " + org.graspsim.sweep.SweepBenchmark.VARIANTS
                 + " arm-swing variants on 1 and on 2 workers");
         o.flush();
+        Path worlds = freeWorld.toAbsolutePath().getParent();
+        if (!Files.isRegularFile(worlds.resolve("default.xml"))) {
+            return new Benchmark.Metric("sweep_speedup_2_workers", Double.NaN, "1",
+                    "not measured: its arm-swing variants need " + worlds.resolve("default.xml"));
+        }
         try {
-            double x = org.graspsim.sweep.SweepBenchmark.speedup(
-                    freeWorld.toAbsolutePath().getParent(), quick);
+            double x = org.graspsim.sweep.SweepBenchmark.speedup(worlds, quick);
             return new Benchmark.Metric("sweep_speedup_2_workers", x, "1", String.format(
                     Locale.ROOT, "wall time of %d equal variants, 1 worker / 2 workers (%d"
                             + " cores, load average %.2f)",
