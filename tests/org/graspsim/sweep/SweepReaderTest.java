@@ -44,6 +44,9 @@ class SweepReaderTest {
                 + ".mass*="));
         assertEquals(List.of("lifted ${object}", "${object} moved in the frame of hand/palm"),
                 Variants.criteria(s));
+        // handed out interleaved, so that a partial sweep covers every object
+        assertEquals(List.of(1, 51, 101, 151, 2, 52), Sweep.interleaved(v).stream().limit(6)
+                .map(Variant::index).toList());
         // the same file gives the same variants
         assertEquals(v, Variants.expand(SweepReader.read(
                 ROOT.resolve("sweeps/grasp-lift-robustness.xml")), false));

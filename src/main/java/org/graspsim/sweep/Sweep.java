@@ -36,6 +36,24 @@ public final class Sweep {
     private Sweep() {}
 
     /**
+     * The order variants are handed to the workers: the first of each target, then the second
+     * of each, and so on, so that an interrupted sweep has results for every target (their
+     * numbers stay in design order).
+     *
+     * @param variants the variants in design order
+     * @return the same variants, interleaved across targets
+     */
+    static List<Variant> interleaved(List<Variant> variants) {
+        Map<String, Integer> count = new HashMap<>();
+        Map<Variant, Integer> ordinal = new HashMap<>();
+        for (Variant v : variants) {
+            ordinal.put(v, count.merge(v.label() + "\u0000" + v.file(), 1, Integer::sum));
+        }
+        return variants.stream().sorted(java.util.Comparator.comparingInt(
+                (Variant v) -> ordinal.get(v)).thenComparingInt(Variant::index)).toList();
+    }
+
+    /**
      * Runs a sweep.
      *
      * @param sweep the sweep file
@@ -76,7 +94,8 @@ public final class Sweep {
                             + "'; give another --out");
                 }
             }
-            todo = variants.stream().filter(v -> !done.containsKey(v.index())).toList();
+            todo = interleaved(variants.stream().filter(v -> !done.containsKey(v.index()))
+                    .toList());
             Progress progress = new Progress(err, variants.size(),
                     variants.size() - todo.size());
             progress.draw();
