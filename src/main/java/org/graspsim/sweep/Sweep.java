@@ -80,10 +80,16 @@ public final class Sweep {
         }
         List<Variant> todo;
         try (ResultsCsv results = ResultsCsv.open(csv, parameters, criteria)) {
-            int changesAt = ResultsCsv.header(parameters, criteria).indexOf("changes");
+            List<String> header = ResultsCsv.header(parameters, criteria);
+            int changesAt = header.indexOf("changes");
+            int line = 1;
             for (List<String> row : ResultsCsv.rows(csv)) {
-                if (row.size() > changesAt) {
-                    done.put(Integer.parseInt(row.get(0)), row.get(changesAt));
+                line++;
+                if (row.size() != header.size() || !row.get(0).matches("[1-9][0-9]*")
+                        || done.put(Integer.parseInt(row.get(0)), row.get(changesAt)) != null) {
+                    throw new InputException(csv + ":" + line + ": not a row of this sweep (or"
+                            + " a variant twice): expected " + header.size() + " fields"
+                            + " starting with a new variant number; repair or remove the line");
                 }
             }
             for (Variant v : variants) {

@@ -154,13 +154,9 @@ public final class ClusterExecutor implements VariantExecutor {
         java.nio.file.Path root = java.nio.file.Path.of(bundle.root());
         int k = 0;
         for (Variant v : variants) {
-            Member target = slots.get(k++ % slots.size());
-            VariantTask task = new VariantTask(sweepId, v.relativeTo(root), bundle.fingerprint(),
-                    BuildFingerprint.get());
-            exec.submitToKeyOwner(task, keyOwnedBy(target, v.index()))
-                    .toCompletableFuture().whenComplete((r, ex) -> arrived.add(
-                            new Object[] {v, r, ex}));
+            submit(exec, v, slots.get(k++ % slots.size()), root, arrived);
         }
+        Map<Integer, Integer> retries = new HashMap<>();
         Set<Integer> delivered = new HashSet<>();
         while (!pending.isEmpty()) {
             Object[] a = arrived.poll(POLL_MILLIS, TimeUnit.MILLISECONDS);
@@ -172,10 +168,17 @@ public final class ClusterExecutor implements VariantExecutor {
                             + " build")) {
                         throw new InputException("refused: " + t.getMessage());
                     }
-                    // a lost task is re-run by the partition's new owner; its result arrives
-                    // through the map
-                    err.println("\nsweep: variant " + v.index() + ": " + t + "; waiting for"
-                            + " its re-run");
+                    if (!lostWithAMember(t) || retries.merge(v.index(), 1, Integer::sum) > 5) {
+                        throw new IllegalStateException("variant " + v.index() + " failed on"
+                                + " the cluster: " + t, t);
+                    }
+                    // its member left before the task was stored: submit it again (a variant
+                    // run twice is written once)
+                    List<Member> now = slots();
+                    if (!now.isEmpty() && !delivered.contains(v.index())) {
+                        say(err, "variant " + v.index() + " is submitted again: " + t);
+                        submit(exec, v, now.get(v.index() % now.size()), root, arrived);
+                    }
                     continue;
                 }
                 deliver(v, (VariantResult) a[1], pending, delivered, sink);
@@ -194,6 +197,26 @@ public final class ClusterExecutor implements VariantExecutor {
             }
         }
         results.destroy();
+    }
+
+    private void submit(DurableExecutorService exec, Variant v, Member target,
+            java.nio.file.Path root, LinkedBlockingQueue<Object[]> arrived) {
+        VariantTask task = new VariantTask(sweepId, v.relativeTo(root), bundle.fingerprint(),
+                BuildFingerprint.get());
+        exec.submitToKeyOwner(task, keyOwnedBy(target, v.index())).toCompletableFuture()
+                .whenComplete((r, ex) -> arrived.add(new Object[] {v, r, ex}));
+    }
+
+    /** Whether a task failed because a member left, not because the variant failed. */
+    private static boolean lostWithAMember(Throwable t) {
+        for (Throwable c = t; c != null; c = c.getCause()) {
+            if (c instanceof com.hazelcast.spi.exception.RetryableException
+                    || c instanceof com.hazelcast.core.HazelcastInstanceNotActiveException
+                    || c instanceof com.hazelcast.core.MemberLeftException) {
+                return true;
+            }
+        }
+        return false;
     }
 
     private static void deliver(Variant v, VariantResult r, Map<Integer, Variant> pending,
