@@ -57,6 +57,31 @@ final class BenchCommand implements Callable<Integer> {
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
+    /** {@code sweep_speedup_2_workers}: 8 equal variants on 1 local worker vs 2. */
+    private Benchmark.Metric sweepSpeedup(PrintWriter o) {
+        o.println("bench: sweep of " + org.graspsim.sweep.SweepBenchmark.VARIANTS
+                + " arm-swing variants on 1 and on 2 workers");
+        o.flush();
+        Path worlds = freeWorld.toAbsolutePath().getParent();
+        if (!Files.isRegularFile(worlds.resolve("default.xml"))) {
+            return new Benchmark.Metric("sweep_speedup_2_workers", null, Double.NaN, "1",
+                    "not measured: its arm-swing variants need " + worlds.resolve("default.xml"));
+        }
+        try {
+            double x = org.graspsim.sweep.SweepBenchmark.speedup(worlds, quick);
+            return new Benchmark.Metric("sweep_speedup_2_workers", null, x, "1", String.format(
+                    Locale.ROOT, "wall time of %d equal variants, 1 worker / 2 workers (%d"
+                            + " cores, load average %.2f)",
+                    org.graspsim.sweep.SweepBenchmark.VARIANTS,
+                    Runtime.getRuntime().availableProcessors(),
+                    java.lang.management.ManagementFactory.getOperatingSystemMXBean()
+                            .getSystemLoadAverage()));
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted", e);
+        }
+    }
+
     @Override
     public Integer call() throws IOException {
         for (Path w : List.of(freeWorld, contactWorld)) {
@@ -80,7 +105,8 @@ final class BenchCommand implements Callable<Integer> {
                 quick ? 3 : runs, quick ? 1 : seconds,
                 recordingSeconds != null ? recordingSeconds : quick ? 60 : 600, scratch,
                 engines);
-        List<Benchmark.Metric> metrics = new Benchmark(s, o).run();
+        List<Benchmark.Metric> metrics = new java.util.ArrayList<>(new Benchmark(s, o).run());
+        metrics.add(sweepSpeedup(o));
         o.printf(Locale.ROOT, "%-30s %-8s %14s  %-4s %8s  %s%n", "metric", "engine", "value",
                 "unit", "ratio", "what");
         for (Benchmark.Metric m : metrics) {

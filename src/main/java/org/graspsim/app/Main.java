@@ -19,6 +19,7 @@ import picocli.CommandLine.Command;
             ExperimentCommand.class, ScenarioCommand.class, PanelCommand.class,
             IkCommand.class,
             GraspCommand.class,
+            SweepCommand.class, WorkerCommand.class,
             CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
     /** Exit code for success. */

@@ -104,7 +104,7 @@ public interface Rig extends AutoCloseable {
      * @throws org.graspsim.core.InputException if the world or a robot root is broken
      */
     static Rig simulated(Scenario scenario, Optional<Path> record, int every) {
-        return simulated(scenario, record, every, null);
+        return simulated(scenario, ScenarioEdit.NONE, record, every, null);
     }
 
     /**
@@ -118,7 +118,42 @@ public interface Rig extends AutoCloseable {
      */
     public static Rig simulated(Scenario scenario, Optional<Path> record, int every,
             PhysicsEngine engine) {
-        SimulatedWorld world = SimulatedWorld.load(scenario.world(), engine);
+        return simulated(scenario, ScenarioEdit.NONE, record, every, engine);
+    }
+
+    /**
+     * A scenario's world on the simulator with changes to the parsed world (a sweep's variant),
+     * at the scenario's step length and iterations, on the world's own engine.
+     *
+     * @param scenario the scenario, already changed by {@code edit}
+     * @param edit the changes to the world description
+     * @param record a log file to record every {@code every}-th step into, if wanted
+     * @param every record every Nth step (&ge; 1)
+     * @return the rig at time 0
+     * @throws org.graspsim.core.InputException if the world, a change or a robot root is broken
+     */
+    static Rig simulated(Scenario scenario, ScenarioEdit edit, Optional<Path> record,
+            int every) {
+        return simulated(scenario, edit, record, every, null);
+    }
+
+    /**
+     * A scenario's world on the simulator with changes to the parsed world, on an engine.
+     *
+     * @param scenario the scenario, already changed by {@code edit}
+     * @param edit the changes to the world description
+     * @param record a log file to record every {@code every}-th step into, if wanted
+     * @param every record every Nth step (&ge; 1)
+     * @param engine the physics engine, null for the world's own
+     * @return the rig at time 0
+     * @throws org.graspsim.core.InputException if the world, a change or a robot root is broken
+     */
+    static Rig simulated(Scenario scenario, ScenarioEdit edit, Optional<Path> record,
+            int every, PhysicsEngine engine) {
+        org.graspsim.world.AssembledWorld assembled = org.graspsim.world.WorldAssembler.assemble(
+                edit.world(org.graspsim.world.xml.WorldReader.read(scenario.world())));
+        SimulatedWorld world = SimulatedWorld.of(engine == null ? assembled
+                : assembled.withEngine(engine));
         world.simulator().setTimestep(scenario.stepLength());
         world.simulator().setIterations(scenario.solverIterations());
         return simulated(world, scenario.robotRoots(), record, every);
