@@ -38,7 +38,8 @@ class ExperimentVariantTest {
         Path csv = dir.resolve("out/results.csv");
         List<String> h = SweepDeterminismTest.header(csv);
         assertEquals(List.of("variant", "target", "repetition", "stepsPerSecond",
-                "ffj3_max_error", "slide_arm_still", "slide_arm_moving", "pass", "wall_s",
+                "ffj3_max_error", "slide_down_still", "startup_jolt_still", "held_still",
+                "slide_down_moving", "held_moving", "pass", "wall_s",
                 "worker", "timeline_sha256", "changes", "error"), h);
         Map<Integer, List<String>> rows = SweepDeterminismTest.rows(csv);
         List<String> swing = rows.get(1);
@@ -49,8 +50,8 @@ class ExperimentVariantTest {
         List<String> slip = rows.get(2);
         assertEquals("grasp-slip", slip.get(1));
         assertEquals("", slip.get(h.indexOf("error")));
-        double still = Double.parseDouble(slip.get(h.indexOf("slide_arm_still")));
-        assertTrue(still >= 0, slip.toString());
+        double held = Double.parseDouble(slip.get(h.indexOf("held_still")));
+        assertTrue(held == 0 || held == 1, slip.toString());
         assertTrue(Files.size(dir.resolve("out/report.md")) > 100);
     }
 }

@@ -61,7 +61,8 @@ class SweepReaderTest {
         assertTrue(v.stream().allMatch(x -> x.parameters().get("stepsPerSecond") == 500
                 || x.parameters().get("iterations") == 80));
         assertEquals(List.of("real_time_factor_free", "real_time_factor_contact",
-                "ffj3_max_error", "slide_arm_still", "slide_arm_moving"), Variants.criteria(s));
+                "ffj3_max_error", "slide_down_still", "startup_jolt_still", "held_still",
+                "slide_down_moving", "held_moving"), Variants.criteria(s));
     }
 
     private InputFileException broken(String xml) throws IOException {

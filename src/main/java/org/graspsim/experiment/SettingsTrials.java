@@ -55,7 +55,8 @@ public final class SettingsTrials {
     public static List<String> columns(String experiment) {
         return switch (experiment) {
             case "arm-swing" -> List.of("ffj3_max_error");
-            case "grasp-slip" -> List.of("slide_arm_still", "slide_arm_moving");
+            case "grasp-slip" -> List.of("slide_down_still", "startup_jolt_still", "held_still",
+                    "slide_down_moving", "held_moving");
             case "speed" -> List.of("real_time_factor_free", "real_time_factor_contact");
             default -> throw new InputException("experiment '" + experiment + "' cannot run in"
                     + " a sweep; valid: " + String.join(", ", NAMES) + " (the 7.3"
