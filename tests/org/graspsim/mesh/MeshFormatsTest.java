@@ -46,8 +46,8 @@ class MeshFormatsTest {
     @Test
     void rejectsUnknownExtensionListingTheSupportedOnes() {
         InputFileException e = assertThrows(InputFileException.class,
-                () -> load("cube.stl"));
-        assertTrue(e.getMessage().contains("'.stl'"), e.getMessage());
+                () -> load("cube.ply"));
+        assertTrue(e.getMessage().contains("'.ply'"), e.getMessage());
         assertTrue(e.getMessage().contains(".obj") && e.getMessage().contains(".iv")
                 && e.getMessage().contains(".off"), e.getMessage());
     }

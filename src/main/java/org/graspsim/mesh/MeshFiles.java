@@ -14,14 +14,16 @@ import org.graspsim.core.SourceLocation;
 /** Reads mesh files by their extension, and writes OFF. */
 public final class MeshFiles {
     /** The extensions {@link #read} understands, lower case. */
-    public static final List<String> EXTENSIONS = List.of("obj", "iv", "off");
+    public static final List<String> EXTENSIONS = List.of("obj", "iv", "off", "stl", "dae");
 
     private MeshFiles() {}
 
     /**
-     * Reads a mesh file: Wavefront OBJ ({@code .obj}), Open Inventor ASCII ({@code .iv}) or
-     * OFF ({@code .off}), by the extension in any case. Coordinates are taken as they are (no
-     * unit conversion); degenerate triangles are dropped and counted.
+     * Reads a mesh file: Wavefront OBJ ({@code .obj}), Open Inventor ASCII ({@code .iv}),
+     * OFF ({@code .off}), STL ({@code .stl}, binary or ASCII by content) or Collada
+     * ({@code .dae}), by the extension in any case. Coordinates are taken as they are (no unit
+     * conversion), except Collada's {@code unit}, which is applied (the result is in metres);
+     * degenerate triangles are dropped and counted.
      *
      * @param file the file
      * @return the mesh with warnings and the count of dropped triangles
@@ -36,11 +38,14 @@ public final class MeshFiles {
             case "obj" -> ObjReader.read(file);
             case "iv" -> InventorReader.read(file);
             case "off" -> OffReader.read(file);
+            case "stl" -> StlReader.read(file);
+            case "dae" -> ColladaReader.read(file);
             default -> throw new InputFileException(SourceLocation.of(file),
                     "unknown mesh file type "
                             + (ext.isEmpty() ? "(no extension)" : "'." + ext + "'")
-                            + "; supported are .obj (Wavefront), .iv (Open Inventor ASCII) and"
-                            + " .off (Object File Format)");
+                            + "; supported are .obj (Wavefront), .iv (Open Inventor ASCII),"
+                            + " .off (Object File Format), .stl (STL, binary or ASCII) and .dae"
+                            + " (Collada)");
         };
     }
 

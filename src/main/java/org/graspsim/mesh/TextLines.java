@@ -71,12 +71,18 @@ final class TextLines {
         return new TextLines(file, readBytes(file));
     }
 
+    /** Splits bytes already read from a file. */
+    static TextLines of(Path file, byte[] bytes) {
+        return new TextLines(file, bytes);
+    }
+
     /** Reads a whole file as ISO-8859-1 text, failing with a user error. */
     static String readText(Path file) {
         return new String(readBytes(file), StandardCharsets.ISO_8859_1);
     }
 
-    private static byte[] readBytes(Path file) {
+    /** Reads a whole file's bytes, failing with a user error. */
+    static byte[] readBytes(Path file) {
         try {
             return Files.readAllBytes(file);
         } catch (NoSuchFileException e) {

@@ -40,7 +40,7 @@ public sealed interface Shape {
     record Capsule(double radius, double length) implements Shape {}
 
     /**
-     * A polygon mesh read from a file (OBJ, Open Inventor, OFF).
+     * A polygon mesh read from a file (OBJ, Open Inventor, OFF, STL, Collada).
      *
      * @param file the mesh file, resolved against the file that named it
      * @param scale scale applied to the file's coordinates before anything else

@@ -175,7 +175,7 @@ final class GeometryReader {
     private Optional<Path> meshFile(XmlElement g) {
         Optional<XmlElement> e = values.single(g, "file");
         if (e.isEmpty()) {
-            values.missing(g, "a mesh geometry needs <file> (an OBJ, Open Inventor or OFF"
+            values.missing(g, "a mesh geometry needs <file> (an OBJ, Open Inventor, OFF, STL or Collada"
                     + " file, relative to " + g.where().file().getFileName() + ")");
             return Optional.empty();
         }
