@@ -17,6 +17,7 @@ import picocli.CommandLine.Command;
             ScreenshotCommand.class, ReplayCommand.class, LogCommand.class,
             ImportMeshCommand.class, TeleopCommand.class, BenchCommand.class,
             ExperimentCommand.class, ScenarioCommand.class, PanelCommand.class,
+            ImportUrdfCommand.class,
             CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
     /** Exit code for success. */

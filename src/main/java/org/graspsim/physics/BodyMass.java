@@ -45,6 +45,18 @@ public record BodyMass(
     }
 
     /**
+     * Mass properties given outright (a prototype's {@code <inertial>}).
+     *
+     * @param given mass g, centre cm, inertia g·cm² about the centre in prototype axes
+     * @return them with their principal axes
+     */
+    static BodyMass of(org.graspsim.world.Inertial given) {
+        Mat3.SymmetricEigen eig = given.inertia().symmetricEigen();
+        return new BodyMass(given.mass(), given.centreOfMass(), given.inertia(), eig.values(),
+                eig.rotation());
+    }
+
+    /**
      * One block's mass properties in the prototype frame.
      *
      * @param mass g

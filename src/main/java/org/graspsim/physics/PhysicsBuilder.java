@@ -104,7 +104,9 @@ public final class PhysicsBuilder {
         }
         for (PhysicsJoint j : joints.values()) {
             if (j.constraint() != null) {
-                dynamics.addConstraint(j.constraint(), true);
+                // the one place where collision pairs are filtered (world.CollisionFilter)
+                dynamics.addConstraint(j.constraint(),
+                        world.collisionFilter().excludes(j.plan()));
             }
         }
         return new PhysicsWorld(dynamics, dispatcher[0], bodies, joints,
@@ -156,7 +158,8 @@ public final class PhysicsBuilder {
     private PhysicsBody buildBody(BodyPlan plan) {
         List<GeometrySpec> geometries = plan.prototype().geometries();
         boolean isStatic = plan.isStatic();
-        boolean massless = geometries.stream().anyMatch(g -> !(g.mass() > 0));
+        java.util.Optional<org.graspsim.world.Inertial> given = plan.prototype().inertial();
+        boolean massless = given.isEmpty() && geometries.stream().anyMatch(g -> !(g.mass() > 0));
         if (!isStatic && massless) {
             problems.add(new Problem(plan.where(), "body '" + plan.name() + "' is dynamic but a"
                     + " geometry of prototype '" + plan.prototype().name() + "' has no mass;"
@@ -181,13 +184,14 @@ public final class PhysicsBuilder {
                         Mat3.diagonal(BodyMass.primitiveInertia(g.shape(), g.mass()))));
             }
         }
-        BodyMass mass = massless
-                ? new BodyMass(0, Vec3.ZERO, Mat3.ZERO, Vec3.ZERO, Quat.IDENTITY)
+        BodyMass mass = given.isPresent() ? BodyMass.of(given.get())
+                : massless ? new BodyMass(0, Vec3.ZERO, Mat3.ZERO, Vec3.ZERO, Quat.IDENTITY)
                 : BodyMass.combine(parts);
         Pose frame;
         CollisionShape shape;
         Vec3 inertia;
-        if (geometries.size() == 1 && prepared.get(0) == null) {
+        boolean noContact = false;
+        if (geometries.size() == 1 && prepared.get(0) == null && given.isEmpty()) {
             // a single primitive: its own frame is principal
             GeometrySpec g = geometries.get(0);
             frame = g.pose();
@@ -196,7 +200,12 @@ public final class PhysicsBuilder {
         } else {
             frame = massless ? Pose.IDENTITY : new Pose(mass.centreOfMass(), mass.principalFrame());
             inertia = mass.principalMoments();
-            if (geometries.size() == 1) {
+            if (geometries.isEmpty()) {
+                // mass without geometry (a URDF link with only an inertial): a small sphere
+                // that takes part in no contact
+                shape = new SphereShape(0.1f);
+                noContact = true;
+            } else if (geometries.size() == 1 && prepared.get(0) != null) {
                 // a single mesh: its points go straight into the body frame
                 shape = MeshGeometry.shape(prepared.get(0),
                         geometries.get(0).pose().inverse().times(frame), isStatic);
@@ -222,6 +231,10 @@ public final class PhysicsBuilder {
         info.restitution = (float) plan.prototype().material().restitution();
         RigidBody rb = new RigidBody(info);
         rb.setWorldTransform(Converter.toBullet(start));
+        if (noContact) {
+            rb.setCollisionFlags(rb.getCollisionFlags()
+                    | com.bulletphysics.collision.dispatch.CollisionFlags.NO_CONTACT_RESPONSE);
+        }
         if (kinematic) {
             rb.setCollisionFlags(rb.getCollisionFlags()
                     | com.bulletphysics.collision.dispatch.CollisionFlags.KINEMATIC_OBJECT);

@@ -11,15 +11,30 @@ import java.util.Optional;
  * @param bodies every rigid body, parents before children
  * @param joints every joint, in creation order
  * @param devices every sensor, actuator, controller and coupling, with resolved references
+ * @param collisionFilter which joint-connected pairs of bodies do not collide
  */
 public record AssembledWorld(
         WorldDescription description, List<BodyPlan> bodies, List<JointPlan> joints,
-        List<DevicePlan> devices) {
+        List<DevicePlan> devices, CollisionFilter collisionFilter) {
     /** Copies the lists. */
     public AssembledWorld {
         bodies = List.copyOf(bodies);
         joints = List.copyOf(joints);
         devices = List.copyOf(devices);
+    }
+
+    /**
+     * A world in which no joint-connected pair collides (the default filter).
+     *
+     * @param description the world as read
+     * @param bodies every rigid body
+     * @param joints every joint
+     * @param devices every device
+     */
+    public AssembledWorld(WorldDescription description, List<BodyPlan> bodies,
+            List<JointPlan> joints, List<DevicePlan> devices) {
+        this(description, bodies, joints, devices,
+                CollisionFilter.of(joints, java.util.Set.of()));
     }
 
     /**

@@ -17,6 +17,8 @@ import org.graspsim.core.SourceLocation;
  *     is placed turned (or moved) by it about (along) the joint axis, and the joint reads it;
  *     only for connections through the base connector; default 0
  * @param where where it was declared
+ * @param collide whether the two bodies the joint connects collide with each other after all
+ *     ({@code collide="true"}); by default they do not (URDF convention)
  */
 public record ConnectionSpec(
         Optional<String> target,
@@ -24,4 +26,21 @@ public record ConnectionSpec(
         Optional<String> childConnector,
         Optional<String> jointName,
         double initial,
-        SourceLocation where) {}
+        SourceLocation where,
+        boolean collide) {
+    /**
+     * A connection whose bodies do not collide with each other (the default).
+     *
+     * @param target the parent instance
+     * @param connector the parent's connector
+     * @param childConnector this instance's connector
+     * @param jointName the joint's local name
+     * @param initial the joint's position at load
+     * @param where where it was declared
+     */
+    public ConnectionSpec(Optional<String> target, Optional<String> connector,
+            Optional<String> childConnector, Optional<String> jointName, double initial,
+            SourceLocation where) {
+        this(target, connector, childConnector, jointName, initial, where, false);
+    }
+}

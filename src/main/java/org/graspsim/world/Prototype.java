@@ -22,6 +22,8 @@ import org.graspsim.core.SourceLocation;
  * @param controllers controller declarations
  * @param couplings joint coupling declarations
  * @param where where it was declared
+ * @param inertial the body's mass properties given outright ({@code <inertial>}); then the
+ *     geometry blocks' masses are not used, and the prototype has a body even without geometry
  */
 public record Prototype(
         String name,
@@ -35,7 +37,8 @@ public record Prototype(
         List<DeviceSpec> actuators,
         List<DeviceSpec> controllers,
         List<DeviceSpec> couplings,
-        SourceLocation where) {
+        SourceLocation where,
+        Optional<Inertial> inertial) {
     /** Copies the lists. */
     public Prototype {
         geometries = List.copyOf(geometries);
@@ -48,12 +51,36 @@ public record Prototype(
     }
 
     /**
+     * A prototype whose mass properties come from its geometry blocks.
+     *
+     * @param name the name
+     * @param geometries the geometry blocks
+     * @param material friction and restitution
+     * @param isStatic whether fixed in the world
+     * @param connectors the connectors
+     * @param baseConnector the base connector
+     * @param instances nested instances
+     * @param sensors sensors
+     * @param actuators actuators
+     * @param controllers controllers
+     * @param couplings couplings
+     * @param where where declared
+     */
+    public Prototype(String name, List<GeometrySpec> geometries, Material material,
+            boolean isStatic, List<ConnectorSpec> connectors, Optional<ConnectorSpec> baseConnector,
+            List<InstanceSpec> instances, List<DeviceSpec> sensors, List<DeviceSpec> actuators,
+            List<DeviceSpec> controllers, List<DeviceSpec> couplings, SourceLocation where) {
+        this(name, geometries, material, isStatic, connectors, baseConnector, instances, sensors,
+                actuators, controllers, couplings, where, Optional.empty());
+    }
+
+    /**
      * Tells whether the prototype makes a rigid body of its own.
      *
-     * @return true when it has geometry
+     * @return true when it has geometry or an {@code <inertial>}
      */
     public boolean hasBody() {
-        return !geometries.isEmpty();
+        return !geometries.isEmpty() || inertial.isPresent();
     }
 
     /**

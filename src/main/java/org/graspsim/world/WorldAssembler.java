@@ -44,6 +44,8 @@ public final class WorldAssembler {
     private final Map<ConnectionSpec, Resolved> placedOn = new java.util.IdentityHashMap<>();
     /** the start position each base connection was placed with */
     private final Map<ConnectionSpec, Double> initials = new java.util.IdentityHashMap<>();
+    /** joints made by a {@code <connectTo collide="true">} */
+    private final Set<String> collidingJoints = new java.util.HashSet<>();
     /** the world's {@code <pose>} by full joint name; entries are removed when used */
     private final Map<String, InitialPosition> pose = new LinkedHashMap<>();
 
@@ -81,7 +83,8 @@ public final class WorldAssembler {
             }
         }
         List<JointPlan> jointPlans = joints.stream().map(MutableJoint::toPlan).toList();
-        return new AssembledWorld(world, bodies, jointPlans, devices);
+        return new AssembledWorld(world, bodies, jointPlans, devices,
+                CollisionFilter.of(jointPlans, collidingJoints));
     }
 
     // ---- placement -------------------------------------------------------------------------
@@ -437,6 +440,9 @@ public final class WorldAssembler {
                 base ? initials.getOrDefault(c, c.initial()) : c.initial(), c.where());
         joints.add(j);
         jointsByName.put(name, j);
+        if (c.collide()) {
+            collidingJoints.add(name);
+        }
         pc.node.jointAtConnector.put(pc.decl.name(), name);
         cc.node.jointAtConnector.put(cc.decl.name(), name);
         pc.node.ownedJoints.add(j);

@@ -84,6 +84,8 @@ final class InstanceReader {
                 c.attribute("childconnector").map(String::strip),
                 jointName,
                 c.attribute("initial").map(String::strip).map(Double::parseDouble).orElse(0.0),
-                c.where());
+                c.where(),
+                c.attribute("collide").map(String::strip)
+                        .map(v -> v.equals("true") || v.equals("1")).orElse(false));
     }
 }

@@ -10,6 +10,9 @@ import org.graspsim.core.SourceLocation;
 import org.graspsim.world.ConnectorSpec;
 import org.graspsim.world.DeviceSpec;
 import org.graspsim.world.GeometrySpec;
+import org.graspsim.core.math.Mat3;
+import org.graspsim.core.math.Vec3;
+import org.graspsim.world.Inertial;
 import org.graspsim.world.InstanceSpec;
 import org.graspsim.world.Material;
 import org.graspsim.world.Prototype;
@@ -49,6 +52,13 @@ final class PrototypeReader {
         Optional<Boolean> isStatic = values.bool(p, "static");
         sink.ok &= p.attribute("static").isEmpty() || isStatic.isPresent();
         boolean staticBody = isStatic.orElse(false);
+        values.noRepeats(p, "inertial");
+        Optional<Inertial> inertial = Optional.empty();
+        for (XmlElement child : p.children("inertial")) {
+            inertial = inertial(child);
+            sink.ok &= inertial.isPresent();
+        }
+        boolean massGiven = staticBody || !p.children("inertial").isEmpty();
         Material material = material(p, sink);
         List<GeometrySpec> geometry = new ArrayList<>();
         List<ConnectorSpec> connectorList = new ArrayList<>();
@@ -60,7 +70,7 @@ final class PrototypeReader {
         }
         for (XmlElement child : p.children()) {
             switch (child.name()) {
-                case "geometry" -> sink.add(geometries.read(child, staticBody), geometry);
+                case "geometry" -> sink.add(geometries.read(child, massGiven), geometry);
                 case "connector" -> sink.add(connectors.read(child), connectorList);
                 case "baseconnector" -> sink.add(connectors.read(child), bases);
                 case "instance" -> sink.add(instances.read(child), nested);
@@ -74,9 +84,10 @@ final class PrototypeReader {
         checkExports(p, connectorList, bases, label);
         checkDeviceNames(p, label);
         scope.check(p.children("instance"), nested, label, true);
-        if (p.children("geometry").isEmpty() && p.children("instance").isEmpty()) {
-            values.error(p.where(), label + " has neither <geometry> nor <instance>: it would"
-                    + " make nothing");
+        if (p.children("geometry").isEmpty() && p.children("instance").isEmpty()
+                && p.children("inertial").isEmpty()) {
+            values.error(p.where(), label + " has neither <geometry>, <inertial> nor <instance>:"
+                    + " it would make nothing");
         }
         if (!sink.ok) {
             return Optional.empty();
@@ -85,7 +96,67 @@ final class PrototypeReader {
                 connectorList, bases.stream().findFirst(), nested,
                 deviceLists.get(DeviceSpec.Kind.SENSOR), deviceLists.get(DeviceSpec.Kind.ACTUATOR),
                 deviceLists.get(DeviceSpec.Kind.CONTROLLER),
-                deviceLists.get(DeviceSpec.Kind.COUPLING), p.where()));
+                deviceLists.get(DeviceSpec.Kind.COUPLING), p.where(), inertial));
+    }
+
+    /**
+     * Reads {@code <inertial>}: {@code <mass>} g (required, &gt; 0), {@code <com>} cm (default
+     * the origin), {@code <inertia>} "ixx ixy ixz iyy iyz izz" g·cm² about the centre of mass
+     * (required; positive definite).
+     */
+    private Optional<Inertial> inertial(XmlElement e) {
+        values.noRepeats(e, "mass", "com", "inertia");
+        Optional<Double> mass = values.single(e, "mass").flatMap(values::number);
+        if (values.single(e, "mass").isEmpty()) {
+            values.missing(e, "<inertial> needs <mass> in g (> 0)");
+        } else if (mass.isPresent() && !(mass.get() > 0)) {
+            values.error(values.single(e, "mass").get().where(), "<mass> is "
+                    + Values.format(mass.get()) + "; it must be > 0 (g)");
+            mass = Optional.empty();
+        }
+        Optional<XmlElement> comElement = values.single(e, "com");
+        Optional<Vec3> com = comElement.isEmpty() ? Optional.of(Vec3.ZERO)
+                : values.vec3(comElement.get());
+        Optional<XmlElement> inertiaElement = values.single(e, "inertia");
+        Optional<Mat3> inertia = Optional.empty();
+        if (inertiaElement.isEmpty()) {
+            values.missing(e, "<inertial> needs <inertia> \"ixx ixy ixz iyy iyz izz\" in g·cm²"
+                    + " about the centre of mass");
+        } else {
+            inertia = tensor(inertiaElement.get());
+        }
+        if (mass.isEmpty() || com.isEmpty() || inertia.isEmpty()) {
+            return Optional.empty();
+        }
+        return Optional.of(new Inertial(mass.get(), com.get(), inertia.get(), e.where()));
+    }
+
+    private Optional<Mat3> tensor(XmlElement e) {
+        String[] tok = e.text().strip().split("\\s+");
+        double[] v = new double[6];
+        boolean ok = tok.length == 6;
+        for (int i = 0; ok && i < 6; i++) {
+            try {
+                v[i] = Double.parseDouble(tok[i]);
+                ok = Double.isFinite(v[i]);
+            } catch (NumberFormatException ex) {
+                ok = false;
+            }
+        }
+        if (!ok) {
+            values.error(e.where(), "<inertia> is '" + e.text().strip() + "'; expected six"
+                    + " finite numbers \"ixx ixy ixz iyy iyz izz\" (g·cm²)");
+            return Optional.empty();
+        }
+        Mat3 m = new Mat3(v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5]);
+        Vec3 eig = m.symmetricEigen().values();
+        double scale = Math.max(Math.abs(v[0]), Math.max(Math.abs(v[3]), Math.abs(v[5])));
+        if (!(eig.x() > 1e-12 * scale) || !(eig.y() > 0) || !(eig.z() > 0)) {
+            values.error(e.where(), "<inertia> has principal moments " + eig + "; an inertia"
+                    + " tensor must be positive definite (each > 0)");
+            return Optional.empty();
+        }
+        return Optional.of(m);
     }
 
     private Material material(XmlElement p, Sink sink) {
