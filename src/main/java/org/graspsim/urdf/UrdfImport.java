@@ -82,9 +82,11 @@ public final class UrdfImport {
      * @param merged massless links merged into their parent body, by link name, with the body
      *     link they went into
      * @param warnings what was not used
+     * @param offsets every link's frame in the frame of the body link it belongs to (m; the
+     *     identity for body links)
      */
     public record Result(Path library, Path world, List<String> bodies, Map<String, String> merged,
-            List<Problem> warnings) {}
+            List<Problem> warnings, Map<String, Pose> offsets) {}
 
     private final UrdfRobot robot;
     private final Options options;
@@ -149,7 +151,7 @@ public final class UrdfImport {
                 merged.put(l, b);
             }
         });
-        return new Result(library, world, bodies, merged, warnings);
+        return new Result(library, world, bodies, merged, warnings, Map.copyOf(offset));
     }
 
     /** Decides, top down, which links are bodies and which merge into their parent. */
@@ -189,7 +191,7 @@ public final class UrdfImport {
         out.append("  <prototype name=\"").append(xml(prototypeName(body))).append("\">\n");
         Optional<UrdfRobot.Inertial> in = link.inertial().filter(i -> i.mass() > 0);
         if (in.isPresent()) {
-            inertial(in.get(), out);
+            inertial(link, in.get(), out);
         } else if (root) {
             out.append("    <!-- the root link has no mass in the URDF; it is fixed in the world,"
                     + " so this mass is never used -->\n");
@@ -224,11 +226,20 @@ public final class UrdfImport {
         out.append("  </prototype>\n");
     }
 
-    private void inertial(UrdfRobot.Inertial in, StringBuilder out) {
+    private void inertial(UrdfRobot.Link link, UrdfRobot.Inertial in, StringBuilder out) {
         Mat3 r = in.origin().rotation().toMatrix();
         Mat3 local = new Mat3(in.ixx(), in.ixy(), in.ixz(), in.ixy(), in.iyy(), in.iyz(),
                 in.ixz(), in.iyz(), in.izz());
         Mat3 i = r.times(local).times(r.transpose()).times(GCM2);
+        Vec3 pm = local.symmetricEigen().values();
+        double slack = 1e-9 * (Math.abs(pm.x()) + Math.abs(pm.y()) + Math.abs(pm.z()));
+        if (pm.x() + pm.y() < pm.z() - slack || pm.y() + pm.z() < pm.x() - slack
+                || pm.x() + pm.z() < pm.y() - slack) {
+            warnings.add(new Problem(link.where(), "link '" + link.name() + "': the principal"
+                    + " moments of its inertia " + pm + " kg·m² break the triangle inequality"
+                    + " (no rigid body has them); kept as given (PyBullet sets such a tensor to"
+                    + " zero)"));
+        }
         Vec3 com = in.origin().position().times(CM);
         out.append("    <!-- URDF inertial: ").append(num(in.mass())).append(" kg at ")
                 .append(vec(in.origin().position())).append(" m -->\n");
@@ -289,8 +300,15 @@ public final class UrdfImport {
         if (j.limit().isPresent() && (j.type() == UrdfRobot.JointType.REVOLUTE
                 || j.type() == UrdfRobot.JointType.PRISMATIC)) {
             double f = j.type() == UrdfRobot.JointType.REVOLUTE ? 180 / Math.PI : CM;
-            out.append("<limit>").append(num(j.limit().get().lower() * f)).append(' ')
-                    .append(num(j.limit().get().upper() * f)).append("</limit>");
+            double lower = j.limit().get().lower() * f;
+            double upper = j.limit().get().upper() * f;
+            if (j.type() == UrdfRobot.JointType.REVOLUTE) {
+                // graspsim's hinge limits lie within ±360°; ±2π written in radians rounds over
+                lower = Math.max(-360, lower);
+                upper = Math.min(360, upper);
+            }
+            out.append("<limit>").append(num(lower)).append(' ').append(num(upper))
+                    .append("</limit>");
         }
         out.append("</connector>\n");
     }
