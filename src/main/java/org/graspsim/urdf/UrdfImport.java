@@ -404,10 +404,15 @@ public final class UrdfImport {
                 .append(num(velocity * KINEMATIC_RAMP)).append("</maxacceleration></actuator>\n");
     }
 
-    /** PID gain: target velocity (deg/s) per degree of error, 1/s. */
-    static final double PID_KP = 20;
-    /** PID reset time, s (thesis eq. 2.16). */
-    static final double PID_TN = 0.5;
+    /** PID gain: target velocity (deg/s) per degree of error, 1/s (the Shadow Hand's). */
+    static final double PID_KP = 50;
+    /** PID reset time, s (thesis eq. 2.16; the Shadow Hand's). */
+    static final double PID_TN = 0.2;
+    /**
+     * Solver iterations of the generated world: JBullet's velocity motors hold an arm's gravity
+     * load to a few µm with 200, to half a millimetre with the default 80 (UrdfActuationTest).
+     */
+    static final int ITERATIONS = 200;
     /** PID integrator clamp (the controller's own units). */
     static final double PID_INTEGRATOR_LIMIT = 0.5;
     /** a kinematic motor reaches its velocity limit in 1/this s */
@@ -420,7 +425,8 @@ public final class UrdfImport {
                         .getFileName().toString())).append(", fixed at the world origin; its URDF z"
                         + " axis is turned to graspsim's up axis y. -->\n<world>\n");
         w.append("  <config>\n    <camera><position>150 100 150</position><target>0 50 0</target>"
-                + "</camera>\n  </config>\n");
+                + "</camera>\n    <iterations>").append(ITERATIONS).append("</iterations>\n"
+                + "  </config>\n");
         w.append("  <include file=\"").append(xml(options.name())).append(".xml\"/>\n");
         w.append("  <instance name=\"").append(xml(options.name())).append("\" prototype=\"")
                 .append(xml(options.name())).append("\">\n    <rotationaxis>1 0 0 -90"
