@@ -212,6 +212,15 @@ public final class UrdfImport {
                 geometry(offset.get(member).times(g.origin()), g, out);
             }
         }
+        for (String member : members) {
+            Optional<Double> friction = robot.link(member).orElseThrow().friction();
+            if (friction.isPresent() && friction.get() >= 0) {
+                out.append("    <friction>").append(num(friction.get()))
+                        .append("</friction>  <!-- <contact><lateral_friction> of '")
+                        .append(xml(member)).append("' -->\n");
+                break;
+            }
+        }
         if (!root) {
             UrdfRobot.Joint pj = robot.parentJoint(body).orElseThrow();
             out.append("    <baseconnector type=\"").append(connectorType(pj)).append("\"/>\n");

@@ -116,7 +116,10 @@ public final class UrdfReader {
         for (XmlTree c : e.children("collision")) {
             geometry(c, name).ifPresent(collisions::add);
         }
-        return Optional.of(new UrdfRobot.Link(name, inertial, visuals, collisions, e.where()));
+        Optional<Double> friction = e.child("contact").flatMap(c -> c.child("lateral_friction"))
+                .map(f -> number(f, "value", 0.5));
+        return Optional.of(new UrdfRobot.Link(name, inertial, visuals, collisions, friction,
+                e.where()));
     }
 
     private Optional<UrdfRobot.Inertial> inertial(XmlTree e, String link) {

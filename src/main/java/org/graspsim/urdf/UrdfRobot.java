@@ -65,10 +65,12 @@ public record UrdfRobot(String name, Path file, List<Link> links, List<Joint> jo
      * @param inertial its mass properties, if given
      * @param visuals its visual geometry
      * @param collisions its collision geometry
+     * @param friction the Coulomb friction of PyBullet's {@code <contact><lateral_friction>}
+     *     extension, if given
      * @param where its element
      */
     public record Link(String name, Optional<Inertial> inertial, List<Geometry> visuals,
-            List<Geometry> collisions, SourceLocation where) {
+            List<Geometry> collisions, Optional<Double> friction, SourceLocation where) {
         /** Copies the lists. */
         public Link {
             visuals = List.copyOf(visuals);
