@@ -86,7 +86,7 @@ final class PrototypeReader {
         scope.check(p.children("instance"), nested, label, true);
         if (p.children("geometry").isEmpty() && p.children("instance").isEmpty()
                 && p.children("inertial").isEmpty()) {
-            values.error(p.where(), label + " has neither <geometry>, <inertial> nor <instance>:"
+            values.error(p.where(), label + " has neither <geometry> nor <instance> (nor <inertial>):"
                     + " it would make nothing");
         }
         if (!sink.ok) {
