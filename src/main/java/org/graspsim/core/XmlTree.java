@@ -63,6 +63,7 @@ public record XmlTree(String name, Map<String, String> attributes, String text,
         } catch (IOException e) {
             throw new InputFileException(SourceLocation.of(file), "cannot read " + what + ": " + e);
         }
+        bytes = withoutStrayDeclaration(bytes);
         try (InputStream in = new ByteArrayInputStream(bytes)) {
             XMLStreamReader r = SafeXml.inputFactory().createXMLStreamReader(in);
             try {
@@ -82,6 +83,39 @@ public record XmlTree(String name, Map<String, String> attributes, String text,
         } catch (IOException e) {
             throw new InputFileException(SourceLocation.of(file), "cannot read " + what + ": " + e);
         }
+    }
+
+    /**
+     * Files written by other tools carry XML declarations that XML 1.0 forbids and TinyXML
+     * (PyBullet's reader) accepts: {@code version="0.0"}, or a declaration after a comment or
+     * blank lines. The declaration only names the version and encoding, so it is blanked out
+     * (with spaces and its line breaks kept, so that line numbers stay true); the file is then
+     * read as UTF-8 XML 1.0.
+     */
+    private static byte[] withoutStrayDeclaration(byte[] bytes) {
+        String head = new String(bytes, 0, Math.min(bytes.length, 4096),
+                java.nio.charset.StandardCharsets.ISO_8859_1);
+        int at = head.indexOf("<?xml");
+        if (at < 0) {
+            return bytes;
+        }
+        int end = head.indexOf("?>", at);
+        if (end < 0) {
+            return bytes;
+        }
+        String decl = head.substring(at, end + 2);
+        boolean valid = at == 0 && (decl.contains("version=\"1.0\"")
+                || decl.contains("version='1.0'") || decl.contains("version=\"1.1\""));
+        if (valid) {
+            return bytes;
+        }
+        byte[] out = bytes.clone();
+        for (int i = at; i < end + 2; i++) {
+            if (out[i] != '\n' && out[i] != '\r') {
+                out[i] = ' ';
+            }
+        }
+        return out;
     }
 
     private static XmlTree parse(Path file, XMLStreamReader r) throws XMLStreamException {

@@ -239,8 +239,18 @@ public final class UrdfImport {
         Mat3 r = in.origin().rotation().toMatrix();
         Mat3 local = new Mat3(in.ixx(), in.ixy(), in.ixz(), in.ixy(), in.iyy(), in.iyz(),
                 in.ixz(), in.iyz(), in.izz());
-        Mat3 i = r.times(local).times(r.transpose()).times(GCM2);
         Vec3 pm = local.symmetricEigen().values();
+        double largest = Math.max(Math.abs(pm.x()), Math.max(Math.abs(pm.y()), Math.abs(pm.z())));
+        if (!(pm.x() > 1e-12 * largest) || !(largest > 0)) {
+            double sphere = 0.4 * in.mass() * SUBSTITUTE_RADIUS * SUBSTITUTE_RADIUS;
+            warnings.add(new Problem(link.where(), "link '" + link.name() + "': its inertia"
+                    + " (principal moments " + pm + " kg·m²) is not positive definite; replaced by"
+                    + " that of a solid sphere of its mass and radius " + SUBSTITUTE_RADIUS * CM
+                    + " cm (" + sphere + " kg·m²)"));
+            local = Mat3.diagonal(new Vec3(sphere, sphere, sphere));
+            pm = new Vec3(sphere, sphere, sphere);
+        }
+        Mat3 i = r.times(local).times(r.transpose()).times(GCM2);
         double slack = 1e-9 * (Math.abs(pm.x()) + Math.abs(pm.y()) + Math.abs(pm.z()));
         if (pm.x() + pm.y() < pm.z() - slack || pm.y() + pm.z() < pm.x() - slack
                 || pm.x() + pm.z() < pm.y() - slack) {
@@ -306,7 +316,8 @@ public final class UrdfImport {
         if (j.type() != UrdfRobot.JointType.FIXED) {
             out.append("<axis>").append(vec(j.axis())).append("</axis>");
         }
-        if (j.limit().isPresent() && (j.type() == UrdfRobot.JointType.REVOLUTE
+        if (j.limit().isPresent() && Double.isFinite(j.limit().get().lower())
+                && (j.type() == UrdfRobot.JointType.REVOLUTE
                 || j.type() == UrdfRobot.JointType.PRISMATIC)) {
             double f = j.type() == UrdfRobot.JointType.REVOLUTE ? 180 / Math.PI : CM;
             double lower = j.limit().get().lower() * f;
@@ -412,6 +423,9 @@ public final class UrdfImport {
                 .append(num(velocity)).append("</maxvelocity><maxacceleration>")
                 .append(num(velocity * KINEMATIC_RAMP)).append("</maxacceleration></actuator>\n");
     }
+
+    /** m: the radius of the sphere whose inertia replaces a degenerate tensor */
+    static final double SUBSTITUTE_RADIUS = 0.01;
 
     /** PID gain: target velocity (deg/s) per degree of error, 1/s (the Shadow Hand's). */
     static final double PID_KP = 50;

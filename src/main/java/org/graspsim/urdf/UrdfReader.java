@@ -182,6 +182,12 @@ public final class UrdfReader {
                 shape = new UrdfRobot.Cylinder(r, l);
             }
             case "sphere" -> {
+                if (s.attribute("radius").map(String::strip).map(UrdfReader::parse)
+                        .filter(v -> v == 0).isPresent()) {
+                    warn(s, "<sphere radius=\"0\"> of link '" + link + "' has no extent;"
+                            + " skipped");
+                    return Optional.empty();
+                }
                 double r = positive(s, "radius");
                 if (!(r > 0)) {
                     return Optional.empty();
@@ -273,7 +279,7 @@ public final class UrdfReader {
         switch (rawType) {
             case "revolute", "continuous", "prismatic", "fixed" ->
                     type = UrdfRobot.JointType.valueOf(rawType.toUpperCase(Locale.ROOT));
-            case "floating", "planar" -> {
+            case "floating", "planar", "spherical" -> {
                 error(e, "joint '" + name + "' is " + rawType + ": graspsim takes revolute,"
                         + " continuous, prismatic and fixed joints only; a " + rawType
                         + " joint has no connector type (use a separate free body instead)");
@@ -313,8 +319,11 @@ public final class UrdfReader {
             double effort = number(l, "effort", -1);
             double velocity = number(l, "velocity", -1);
             if (lower > upper) {
-                error(l, "joint '" + name + "': <limit> lower " + lower + " is above upper "
-                        + upper);
+                // PyBullet's reading: such a joint is not limited
+                warn(l, "joint '" + name + "': <limit> lower " + lower + " is above upper "
+                        + upper + "; taken as no position limit (as PyBullet does)");
+                lower = Double.NEGATIVE_INFINITY;
+                upper = Double.POSITIVE_INFINITY;
             }
             if (effort == -1 || velocity == -1) {
                 warn(l, "joint '" + name + "': <limit> without effort or velocity (URDF requires"
