@@ -4,7 +4,7 @@
      measurements. Its plots:
        real_time_factor_*-vs-stepsPerSecond.png   fig. 7.1     ...-vs-iterations.png  fig. 7.3
        ffj3_max_error-vs-stepsPerSecond.png       fig. 7.4     ...-vs-iterations.png  fig. 7.5
-       slide_arm_*-vs-stepsPerSecond.png          fig. 7.8     ...-vs-iterations.png  fig. 7.9
+       slide_down_*-vs-stepsPerSecond.png          fig. 7.8     ...-vs-iterations.png  fig. 7.9
      The speed points measure wall time: run them with one worker (option workers 1) on an
      otherwise idle machine for figs. 7.1 and 7.3; the other points do not depend on the
      workers.

@@ -20,6 +20,7 @@ import picocli.CommandLine.Command;
             IkCommand.class,
             GraspCommand.class,
             SweepCommand.class, WorkerCommand.class,
+            ImportUrdfCommand.class,
             CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
     /** Exit code for success. */

@@ -14,16 +14,18 @@ import org.graspsim.core.SourceLocation;
 /** Reads mesh files by their extension, and writes OFF. */
 public final class MeshFiles {
     /** The extensions {@link #read} understands, lower case. */
-    public static final List<String> EXTENSIONS = List.of("obj", "iv", "off", "wrl");
+    public static final List<String> EXTENSIONS = List.of("obj", "iv", "off", "wrl", "stl", "dae");
 
     private MeshFiles() {}
 
     /**
      * Reads a mesh file: Wavefront OBJ ({@code .obj}), Open Inventor ASCII ({@code .iv}), OFF
-     * ({@code .off}) or VRML 2.0 ({@code .wrl}), by the extension in any case; an {@code .iv}
-     * file whose first line is a VRML 2.0 header ({@code #VRML V2.0 utf8}, as many of
-     * GraspIt!'s models are) is read as VRML. Coordinates are taken as they are (no unit
-     * conversion); degenerate triangles are dropped and counted.
+     * ({@code .off}), VRML 2.0 ({@code .wrl}), STL ({@code .stl}, binary or ASCII by content)
+     * or Collada ({@code .dae}), by the extension in any case; an {@code .iv} file whose first
+     * line is a VRML 2.0 header ({@code #VRML V2.0 utf8}, as many of GraspIt!'s models are) is
+     * read as VRML. Coordinates are taken as they are (no unit conversion), except Collada's
+     * {@code unit}, which is applied (the result is in metres); degenerate triangles are
+     * dropped and counted.
      *
      * @param file the file
      * @return the mesh with warnings and the count of dropped triangles
@@ -40,12 +42,14 @@ public final class MeshFiles {
                     : InventorReader.read(file);
             case "wrl" -> VrmlReader.read(file);
             case "off" -> OffReader.read(file);
+            case "stl" -> StlReader.read(file);
+            case "dae" -> ColladaReader.read(file);
             default -> throw new InputFileException(SourceLocation.of(file),
                     "unknown mesh file type "
                             + (ext.isEmpty() ? "(no extension)" : "'." + ext + "'")
                             + "; supported are .obj (Wavefront), .iv (Open Inventor ASCII, or"
-                            + " VRML 2.0 by its header), .off (Object File Format) and .wrl"
-                            + " (VRML 2.0)");
+                            + " VRML 2.0 by its header), .off (Object File Format), .wrl (VRML"
+                            + " 2.0), .stl (STL, binary or ASCII) and .dae (Collada)");
         };
     }
 

@@ -22,9 +22,11 @@ import org.graspsim.world.Shape;
  * @param kinematic whether forward kinematics moves it
  * @param parts the collision parts in declaration order
  * @param meshes what was made of its mesh blocks
+ * @param contactResponse false for a body that only carries mass (a URDF link with an
+ *     inertial and no geometry): its one small sphere takes part in no contact
  */
 public record BodyLayout(BodyPlan plan, BodyMass mass, Pose frame, Pose start, Vec3 inertia,
-        boolean kinematic, List<Part> parts, List<MeshInfo> meshes) {
+        boolean kinematic, List<Part> parts, List<MeshInfo> meshes, boolean contactResponse) {
     /** Copies the lists. */
     public BodyLayout {
         parts = List.copyOf(parts);

@@ -134,7 +134,8 @@ public final class PhysicsBuilder {
     private BodyLayout layout(BodyPlan plan) {
         List<GeometrySpec> geometries = plan.prototype().geometries();
         boolean isStatic = plan.isStatic();
-        boolean massless = geometries.stream().anyMatch(g -> !(g.mass() > 0));
+        java.util.Optional<org.graspsim.world.Inertial> given = plan.prototype().inertial();
+        boolean massless = given.isEmpty() && geometries.stream().anyMatch(g -> !(g.mass() > 0));
         if (!isStatic && massless) {
             problems.add(new Problem(plan.where(), "body '" + plan.name() + "' is dynamic but a"
                     + " geometry of prototype '" + plan.prototype().name() + "' has no mass;"
@@ -159,13 +160,21 @@ public final class PhysicsBuilder {
                         Mat3.diagonal(BodyMass.primitiveInertia(g.shape(), g.mass()))));
             }
         }
-        BodyMass mass = massless
-                ? new BodyMass(0, Vec3.ZERO, Mat3.ZERO, Vec3.ZERO, Quat.IDENTITY)
+        BodyMass mass = given.isPresent() ? BodyMass.of(given.get())
+                : massless ? new BodyMass(0, Vec3.ZERO, Mat3.ZERO, Vec3.ZERO, Quat.IDENTITY)
                 : BodyMass.combine(parts);
         Pose frame;
         Vec3 inertia;
         List<BodyLayout.Part> shapeParts = new ArrayList<>();
-        if (geometries.size() == 1 && prepared.get(0) == null) {
+        boolean contactResponse = true;
+        if (geometries.isEmpty()) {
+            // mass without geometry (a URDF link with only an inertial): a small sphere at the
+            // centre of mass that takes part in no contact
+            frame = new Pose(mass.centreOfMass(), mass.principalFrame());
+            inertia = mass.principalMoments();
+            shapeParts.add(new BodyLayout.Part(Pose.IDENTITY, new Shape.Sphere(0.1), null));
+            contactResponse = false;
+        } else if (geometries.size() == 1 && prepared.get(0) == null && given.isEmpty()) {
             // a single primitive: its own frame is principal
             GeometrySpec g = geometries.get(0);
             frame = g.pose();
@@ -183,7 +192,8 @@ public final class PhysicsBuilder {
         }
         boolean kinematic = kinematicBodies.contains(plan.name());
         return new BodyLayout(plan, mass, frame, plan.pose().times(frame),
-                isStatic || kinematic ? Vec3.ZERO : inertia, kinematic, shapeParts, meshInfo);
+                isStatic || kinematic ? Vec3.ZERO : inertia, kinematic, shapeParts, meshInfo,
+                contactResponse);
     }
 
     private MeshGeometry.Prepared prepareMesh(GeometrySpec g, boolean isStatic) {

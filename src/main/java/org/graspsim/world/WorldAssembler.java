@@ -49,6 +49,8 @@ public final class WorldAssembler {
     /** where each base connection's initial position was given (a pose entry or the connectTo) */
     private final Map<ConnectionSpec, SourceLocation> initialWhere =
             new java.util.IdentityHashMap<>();
+    /** joints made by a {@code <connectTo collide="true">} */
+    private final Set<String> collidingJoints = new java.util.HashSet<>();
     /** the world's {@code <pose>} by full joint name; entries are removed when used */
     private final Map<String, InitialPosition> pose = new LinkedHashMap<>();
     /** {@code <pose>} entries used by a joint's robot name → that joint's full name */
@@ -88,7 +90,8 @@ public final class WorldAssembler {
             }
         }
         List<JointPlan> jointPlans = joints.stream().map(MutableJoint::toPlan).toList();
-        return new AssembledWorld(world, bodies, jointPlans, devices);
+        return new AssembledWorld(world, bodies, jointPlans, devices,
+                CollisionFilter.of(jointPlans, collidingJoints));
     }
 
     // ---- placement -------------------------------------------------------------------------
@@ -477,6 +480,9 @@ public final class WorldAssembler {
                 axis, limit, pc.decl.name(), cc.decl.name(), initial, c.where());
         joints.add(j);
         jointsByName.put(name, j);
+        if (c.collide()) {
+            collidingJoints.add(name);
+        }
         pc.node.jointAtConnector.put(pc.decl.name(), name);
         cc.node.jointAtConnector.put(cc.decl.name(), name);
         pc.node.ownedJoints.add(j);

@@ -95,6 +95,10 @@ public final class Bullet3Engine {
         }
         for (Bullet3Joint j : joints.values()) {
             if (j.constraint() != null) {
+                // the one place where collision pairs are filtered (world.CollisionFilter)
+                if (j.constraint() instanceof com.jme3.bullet.joints.Constraint c) {
+                    c.setCollisionBetweenLinkedBodies(!world.collisionFilter().excludes(j.plan()));
+                }
                 space.addJoint(j.constraint());
             }
         }
@@ -138,6 +142,9 @@ public final class Bullet3Engine {
         }
         rb.setPhysicsLocation(Jme.vector(l.start().position()));
         rb.setPhysicsRotation(Jme.matrix(l.start().rotation()));
+        if (!l.contactResponse()) {
+            rb.setContactResponse(false);
+        }
         if (l.kinematic()) {
             // Bullet's solver still gives a kinematic body with mass its inverse mass, so
             // contacts would push it back (measured: the paddle lagged 0.2° behind its

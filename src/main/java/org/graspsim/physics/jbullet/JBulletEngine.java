@@ -76,7 +76,9 @@ public final class JBulletEngine {
         }
         for (JBulletJoint j : joints.values()) {
             if (j.constraint() != null) {
-                dynamics.addConstraint(j.constraint(), true);
+                // the one place where collision pairs are filtered (world.CollisionFilter)
+                dynamics.addConstraint(j.constraint(),
+                        world.collisionFilter().excludes(j.plan()));
             }
         }
         JBulletWorld w = new JBulletWorld(dynamics, dispatcher, bodies, joints);
@@ -110,6 +112,9 @@ public final class JBulletEngine {
         info.restitution = (float) l.material().restitution();
         RigidBody rb = new RigidBody(info);
         rb.setWorldTransform(Converter.toBullet(l.start()));
+        if (!l.contactResponse()) {
+            rb.setCollisionFlags(rb.getCollisionFlags() | CollisionFlags.NO_CONTACT_RESPONSE);
+        }
         if (l.kinematic()) {
             rb.setCollisionFlags(rb.getCollisionFlags() | CollisionFlags.KINEMATIC_OBJECT);
             rb.setActivationState(CollisionObject.DISABLE_DEACTIVATION);

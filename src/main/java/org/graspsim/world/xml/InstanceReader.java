@@ -86,7 +86,9 @@ final class InstanceReader {
                 c.attribute("childconnector").map(String::strip),
                 jointName,
                 c.attribute("initial").flatMap(InstanceReader::parse).orElse(0.0),
-                c.where());
+                c.where(),
+                c.attribute("collide").map(String::strip)
+                        .map(v -> v.equals("true") || v.equals("1")).orElse(false));
     }
 
     /** Reports an {@code initial} that is not a number in {@link Bounds#ANGLE}. */
