@@ -21,6 +21,7 @@ import org.graspsim.core.math.Vec3;
  * @param pose the connector frame in the prototype's frame (cm)
  * @param axis the joint axis in the connector frame (default z), unit length
  * @param limit the joint limits (degrees for hinges, cm for sliders), if any
+ * @param friction the hinge's joint friction ({@code <friction coulomb= viscous=/>}), if given
  * @param base whether it is the prototype's base connector
  * @param instance for an exported connector: the nested instance it belongs to
  * @param target for an exported connector: the connector's name on that instance
@@ -32,12 +33,32 @@ public record ConnectorSpec(
         Pose pose,
         Vec3 axis,
         Optional<Limit> limit,
+        Optional<JointFriction> friction,
         boolean base,
         Optional<String> instance,
         Optional<String> target,
         SourceLocation where) {
     /** The name an unnamed base connector gets. */
     public static final String BASE_NAME = "base";
+
+    /**
+     * A connector without joint friction.
+     *
+     * @param name the connector's name
+     * @param type the joint type
+     * @param pose the connector frame in the prototype's frame (cm)
+     * @param axis the joint axis in the connector frame, unit length
+     * @param limit the joint limits, if any
+     * @param base whether it is the prototype's base connector
+     * @param instance for an exported connector: the nested instance it belongs to
+     * @param target for an exported connector: the connector's name on that instance
+     * @param where where it was declared
+     */
+    public ConnectorSpec(String name, JointType type, Pose pose, Vec3 axis,
+            Optional<Limit> limit, boolean base, Optional<String> instance,
+            Optional<String> target, SourceLocation where) {
+        this(name, type, pose, axis, limit, Optional.empty(), base, instance, target, where);
+    }
 
     /**
      * Tells whether this connector forwards to a nested instance's connector.

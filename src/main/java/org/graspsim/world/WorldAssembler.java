@@ -435,6 +435,13 @@ public final class WorldAssembler {
                     + p.limit().get() + " vs " + ch.limit().get() + "); give them on one side");
             return;
         }
+        if (p.friction().isPresent() && ch.friction().isPresent()
+                && !p.friction().get().equals(ch.friction().get())) {
+            error(c.where(), "both connectors give joint friction and they differ ("
+                    + p.friction().get() + " vs " + ch.friction().get()
+                    + "); give it on one side");
+            return;
+        }
         Vec3 axis = chooseAxis(c, pc, cc);
         if (axis == null) {
             return;
@@ -459,7 +466,9 @@ public final class WorldAssembler {
             return;
         }
         MutableJoint j = new MutableJoint(name, p.type(), pc.node.path, cc.node.path, pc.frame,
-                axis, p.limit().or(ch::limit), pc.decl.name(), cc.decl.name(),
+                axis, p.limit().or(ch::limit),
+                p.friction().or(ch::friction).orElse(JointFriction.NONE), pc.decl.name(),
+                cc.decl.name(),
                 base ? initials.getOrDefault(c, c.initial()) : c.initial(), c.where());
         joints.add(j);
         jointsByName.put(name, j);
@@ -700,14 +709,17 @@ public final class WorldAssembler {
         Pose frame;
         Vec3 axis;
         final Optional<Limit> limit;
+        final JointFriction friction;
         final String parentConnector;
         final String childConnector;
         final double initial;
         final SourceLocation where;
 
         MutableJoint(String name, JointType type, String parentBody, String childBody,
-                Pose frame, Vec3 axis, Optional<Limit> limit, String parentConnector,
-                String childConnector, double initial, SourceLocation where) {
+                Pose frame, Vec3 axis, Optional<Limit> limit, JointFriction friction,
+                String parentConnector, String childConnector, double initial,
+                SourceLocation where) {
+            this.friction = friction;
             this.initial = initial;
             this.name = name;
             this.type = type;
@@ -722,7 +734,7 @@ public final class WorldAssembler {
         }
 
         JointPlan toPlan() {
-            return new JointPlan(name, type, parentBody, childBody, frame, axis, limit,
+            return new JointPlan(name, type, parentBody, childBody, frame, axis, limit, friction,
                     parentConnector, childConnector, initial, where);
         }
     }

@@ -32,6 +32,7 @@ import org.graspsim.world.AssembledWorld;
 import org.graspsim.world.DevicePlan;
 import org.graspsim.world.DeviceSpec;
 import org.graspsim.world.InitialPosition;
+import org.graspsim.world.JointType;
 import org.graspsim.world.Limit;
 
 /** Makes the live devices of a world from its device declarations, reporting all errors at once. */
@@ -67,7 +68,21 @@ final class DeviceFactory {
         if (!problems.isEmpty()) {
             throw new InputFileException(problems);
         }
-        return new Devices(sensors, controllers, actuators, couplings);
+        return new Devices(sensors, controllers, actuators, couplings, frictions());
+    }
+
+    /** Joint friction for every dynamic hinge that has some (kinematic joints: none acts). */
+    private List<HingeFriction> frictions() {
+        List<HingeFriction> out = new ArrayList<>();
+        for (PhysicsJoint j : physics.joints().values()) {
+            if (j.type() != JointType.HINGE || j.isKinematic() || j.plan().friction().isNone()) {
+                continue;
+            }
+            boolean driven = actuators.values().stream()
+                    .anyMatch(a -> a.joint() == j && !(a instanceof KinematicMotor));
+            out.add(new HingeFriction(j, j.plan().friction(), driven));
+        }
+        return out;
     }
 
     private void make(DevicePlan d) {

@@ -2,6 +2,7 @@ package org.graspsim.sim.devices;
 
 import java.util.Collections;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import org.graspsim.sim.Simulator;
@@ -17,9 +18,13 @@ public final class Devices {
     private final Map<String, ControllerBinding> controllers;
     private final Map<String, Actuator> actuators;
     private final Map<String, Coupling> couplings;
+    /** joint friction of the hinges that have it (issue 19), after the actuators */
+    private final List<HingeFriction> frictions;
 
     Devices(Map<String, LiveSensor> sensors, Map<String, ControllerBinding> controllers,
-            Map<String, Actuator> actuators, Map<String, Coupling> couplings) {
+            Map<String, Actuator> actuators, Map<String, Coupling> couplings,
+            List<HingeFriction> frictions) {
+        this.frictions = List.copyOf(frictions);
         this.sensors = Collections.unmodifiableMap(new LinkedHashMap<>(sensors));
         this.controllers = Collections.unmodifiableMap(new LinkedHashMap<>(controllers));
         this.actuators = Collections.unmodifiableMap(new LinkedHashMap<>(actuators));
@@ -56,6 +61,9 @@ public final class Devices {
         }
         for (Actuator a : actuators.values()) {
             a.apply(dt, iterations);
+        }
+        for (HingeFriction f : frictions) {
+            f.apply(dt, iterations);
         }
     }
 

@@ -5,6 +5,7 @@ import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.world.ConnectorSpec;
+import org.graspsim.world.JointFriction;
 import org.graspsim.world.JointType;
 import org.graspsim.world.Limit;
 
@@ -73,7 +74,7 @@ final class ConnectorReader {
     }
 
     private Optional<ConnectorSpec> frame(XmlElement c, String name, boolean base) {
-        values.noRepeats(c, "position", "rotationaxis", "axis", "limit");
+        values.noRepeats(c, "position", "rotationaxis", "axis", "limit", "friction");
         boolean ok = true;
         if (c.attribute("connector").isPresent()) {
             values.error(c.attributeWhere("connector"), "connector=\"...\" goes only with"
@@ -87,12 +88,15 @@ final class ConnectorReader {
         Optional<Vec3> axis = axis(c);
         Optional<XmlElement> limitElement = values.single(c, "limit");
         Optional<Limit> limit = limitElement.flatMap(l -> limit(l, type));
+        Optional<XmlElement> frictionElement = values.single(c, "friction");
+        Optional<JointFriction> friction = frictionElement.flatMap(f -> friction(f, type));
         if (!ok || type.isEmpty() || axis.isEmpty()
-                || limitElement.isPresent() && limit.isEmpty()) {
+                || limitElement.isPresent() && limit.isEmpty()
+                || frictionElement.isPresent() && friction.isEmpty()) {
             return Optional.empty();
         }
         return Optional.of(new ConnectorSpec(name, type.get(), new Pose(position, rotation),
-                axis.get(), limit, base, Optional.empty(), Optional.empty(), c.where()));
+                axis.get(), limit, friction, base, Optional.empty(), Optional.empty(), c.where()));
     }
 
     private Optional<JointType> type(XmlElement c) {
@@ -126,6 +130,49 @@ final class ConnectorReader {
             return Optional.empty();
         }
         return axis.map(Vec3::normalized);
+    }
+
+    /**
+     * Reads {@code <friction coulomb="N·m" viscous="N·m·s/rad"/>}: hinges only, both &ge; 0,
+     * each default 0.
+     */
+    private Optional<JointFriction> friction(XmlElement f, Optional<JointType> type) {
+        if (type.isPresent() && type.get() != JointType.HINGE) {
+            values.error(f.where(), "<friction> (joint friction) is not allowed on a "
+                    + type.get().xmlName() + " connector; only hinge connectors take it");
+            return Optional.empty();
+        }
+        if (!f.children().isEmpty() || !f.text().isBlank()) {
+            values.error(f.where(), "<friction> on a connector takes only the attributes"
+                    + " coulomb=\"N·m\" and viscous=\"N·m·s/rad\"");
+            return Optional.empty();
+        }
+        double coulomb = frictionValue(f, "coulomb", "N·m");
+        double viscous = frictionValue(f, "viscous", "N·m·s/rad");
+        if (Double.isNaN(coulomb) || Double.isNaN(viscous)) {
+            return Optional.empty();
+        }
+        return Optional.of(new JointFriction(coulomb, viscous));
+    }
+
+    /** A joint friction attribute: a finite number &ge; 0, default 0; NaN after reporting. */
+    private double frictionValue(XmlElement f, String attribute, String unit) {
+        Optional<String> raw = f.attribute(attribute).map(String::strip);
+        if (raw.isEmpty()) {
+            return 0;
+        }
+        double v;
+        try {
+            v = Double.parseDouble(raw.get());
+        } catch (NumberFormatException e) {
+            v = Double.NaN;
+        }
+        if (!Double.isFinite(v) || v < 0) {
+            values.error(f.attributeWhere(attribute), "<friction " + attribute + "=\""
+                    + raw.get() + "\">; expected a number >= 0 (" + unit + ")");
+            return Double.NaN;
+        }
+        return v;
     }
 
     private Optional<Limit> limit(XmlElement l, Optional<JointType> type) {
