@@ -105,11 +105,18 @@ final class CheckCommand implements Callable<Integer> {
             Vec3 a = p.axis();
             String name = j.name() + JointNames.shadowName(j.name()).map(n -> " (" + n + ")")
                     .orElse("");
-            out.printf(Locale.ROOT, "  %-28s %-6s %s -> %s, axis (%.3f, %.3f, %.3f)%s%n",
+            out.printf(Locale.ROOT, "  %-28s %-6s %s -> %s, axis (%.3f, %.3f, %.3f)%s%s%n",
                     name, p.type().xmlName(), p.parentBody(), p.childBody(), a.x(), a.y(),
                     a.z(), p.limit().map(l -> String.format(Locale.ROOT, ", limits %.1f .. %.1f",
-                            l.lower(), l.upper())).orElse(""));
+                            l.lower(), l.upper())).orElse(""), friction(p));
         }
+    }
+
+    /** The joint friction part of a joint's line (issue 19), empty when it has none. */
+    private static String friction(JointPlan p) {
+        return p.friction().isNone() ? "" : String.format(Locale.ROOT,
+                ", friction coulomb %s N·m viscous %s N·m·s/rad",
+                p.friction().coulomb(), p.friction().viscous());
     }
 
     private static String connectors(AssembledWorld w, PhysicsBody b) {
