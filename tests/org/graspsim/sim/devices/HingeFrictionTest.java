@@ -159,4 +159,22 @@ class HingeFrictionTest {
                     + n + ": expected " + expected + " (ζ = " + zeta + "), measured " + measured);
         }
     }
+
+    @Test
+    void aSnapshotContinuesBitIdentically() throws IOException {
+        for (String actuator : List.of("", "<actuator type=\"dynamicmotor\" name=\"m\""
+                + " connector=\"base\"><maxtorque>0</maxtorque></actuator>")) {
+            SimulatedWorld w = pendulum(12, "<friction coulomb=\"0.001\" viscous=\"0.0005\"/>",
+                    actuator);
+            PhysicsJoint j = w.physics().joints().values().iterator().next();
+            w.simulator().step(0.3);
+            org.graspsim.record.StateSnapshot s =
+                    org.graspsim.record.StateSnapshot.capture(w, "w");
+            w.simulator().step(0.5);
+            double first = j.angle();
+            s.restore(w, dir.resolve("snapshot" + actuator.length()));
+            w.simulator().step(0.5);
+            assertEquals(first, j.angle(), 0, "the angle, bit for bit (" + actuator + ")");
+        }
+    }
 }
