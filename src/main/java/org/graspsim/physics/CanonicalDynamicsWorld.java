@@ -41,6 +41,7 @@ final class CanonicalDynamicsWorld extends DiscreteDynamicsWorld {
     @Override
     protected void calculateSimulationIslands() {
         canonicalManifoldOrder();
+        SlipFriction.update(collisionDispatcher.getInternalManifoldPointer()); // before the solver
         super.calculateSimulationIslands();
         canonicalIslandIds();
     }

@@ -90,16 +90,11 @@ final class PrototypeReader {
 
     private Material material(XmlElement p, Sink sink) {
         values.noRepeats(p, "friction", "restitution");
-        double friction = values.single(p, "friction").flatMap(e -> {
-            Optional<Double> v = values.number(e);
-            if (v.isPresent() && !(v.get() >= 0)) {
-                values.error(e.where(), "<friction> is " + Values.format(v.get())
-                        + "; it must be >= 0 (default 0.5)");
-                return Optional.empty();
-            }
-            sink.ok &= v.isPresent();
-            return v;
-        }).orElse(Material.DEFAULT.friction());
+        double[] friction = values.single(p, "friction").map(e -> {
+            double[] f = friction(e);
+            sink.ok &= f != null;
+            return f;
+        }).orElse(new double[] {Material.DEFAULT.friction(), Material.DEFAULT.kineticFriction()});
         double restitution = values.single(p, "restitution").flatMap(e -> {
             Optional<Double> v = values.number(e);
             if (v.isPresent() && !(v.get() >= 0 && v.get() <= 1)) {
@@ -110,7 +105,66 @@ final class PrototypeReader {
             sink.ok &= v.isPresent();
             return v;
         }).orElse(Material.DEFAULT.restitution());
-        return new Material(friction, restitution);
+        return new Material(friction[0], restitution, friction[1]);
+    }
+
+    /**
+     * Reads a prototype's {@code <friction>}: one coefficient as text (static and kinetic), or
+     * {@code static="μs" kinetic="μk"} (either alone means both), 0 &le; μk &le; μs.
+     *
+     * @return {μs, μk}, or null after reporting
+     */
+    private double[] friction(XmlElement e) {
+        Optional<String> st = e.attribute("static");
+        Optional<String> ki = e.attribute("kinetic");
+        if (st.isEmpty() && ki.isEmpty()) {
+            Optional<Double> v = values.number(e);
+            if (v.isPresent() && !(v.get() >= 0)) {
+                values.error(e.where(), "<friction> is " + Values.format(v.get())
+                        + "; it must be >= 0 (default 0.5)");
+                return null;
+            }
+            return v.map(x -> new double[] {x, x}).orElse(null);
+        }
+        if (!e.text().isBlank()) {
+            values.error(e.where(), "<friction> has both a value and static=/kinetic=; give"
+                    + " either <friction>0.5</friction> or <friction static=\"0.6\""
+                    + " kinetic=\"0.4\"/>");
+            return null;
+        }
+        double s = coefficient(e, "static", st);
+        double k = coefficient(e, "kinetic", ki);
+        if (Double.isNaN(s) || Double.isNaN(k)) {
+            return null;
+        }
+        s = st.isPresent() ? s : k;
+        k = ki.isPresent() ? k : s;
+        if (k > s) {
+            values.error(e.where(), "<friction> kinetic=\"" + Values.format(k)
+                    + "\" is above static=\"" + Values.format(s) + "\"; expected"
+                    + " 0 <= kinetic <= static");
+            return null;
+        }
+        return new double[] {s, k};
+    }
+
+    /** A friction coefficient attribute: a finite number >= 0; NaN after reporting. */
+    private double coefficient(XmlElement e, String attribute, Optional<String> raw) {
+        if (raw.isEmpty()) {
+            return 0;
+        }
+        double v;
+        try {
+            v = Double.parseDouble(raw.get().strip());
+        } catch (NumberFormatException x) {
+            v = Double.NaN;
+        }
+        if (!Double.isFinite(v) || v < 0) {
+            values.error(e.attributeWhere(attribute), "<friction " + attribute + "=\""
+                    + raw.get() + "\">; expected a number >= 0");
+            return Double.NaN;
+        }
+        return v;
     }
 
     private void checkBases(XmlElement p) {
