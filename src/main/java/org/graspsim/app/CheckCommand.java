@@ -59,11 +59,11 @@ final class CheckCommand implements Callable<Integer> {
         out.println("bodies (mass g; centre of mass in the world, cm):");
         for (PhysicsBody b : physics.bodies().values()) {
             Vec3 c = b.pose().position();
-            out.printf(Locale.ROOT, "  %-28s %-22s %9s  (%.2f, %.2f, %.2f)%s%n", b.name(),
+            out.printf(Locale.ROOT, "  %-28s %-22s %9s  (%.2f, %.2f, %.2f)%s%s%n", b.name(),
                     b.plan().prototype().name(),
                     b.isStatic() ? "static" : String.format(Locale.ROOT, "%.1f g",
                             b.massProperties().mass()),
-                    c.x(), c.y(), c.z(), connectors(w, b));
+                    c.x(), c.y(), c.z(), contactFriction(b), connectors(w, b));
             for (org.graspsim.physics.MeshInfo m : b.meshes()) {
                 out.printf(Locale.ROOT, "      mesh %s: %d vertices, %d triangles%s, %s%s%s"
                         + " (read and prepared in %.3f s)%n",
@@ -110,6 +110,13 @@ final class CheckCommand implements Callable<Integer> {
                     a.z(), p.limit().map(l -> String.format(Locale.ROOT, ", limits %.1f .. %.1f",
                             l.lower(), l.upper())).orElse(""), friction(p));
         }
+    }
+
+    /** Static and kinetic friction of a body when they differ (issue 19), else empty. */
+    private static String contactFriction(PhysicsBody b) {
+        var m = b.plan().prototype().material();
+        return m.hasKineticFriction() ? String.format(Locale.ROOT,
+                "  friction static %s kinetic %s", m.friction(), m.kineticFriction()) : "";
     }
 
     /** The joint friction part of a joint's line (issue 19), empty when it has none. */
