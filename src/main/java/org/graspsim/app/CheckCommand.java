@@ -88,11 +88,11 @@ final class CheckCommand implements Callable<Integer> {
         out.println("bodies (mass g; centre of mass in the world, cm):");
         for (PhysicsBody b : physics.bodies().values()) {
             Vec3 c = b.pose().position();
-            out.printf(Locale.ROOT, "  %-28s %-22s %9s  (%.2f, %.2f, %.2f)%s%n", b.name(),
+            out.printf(Locale.ROOT, "  %-28s %-22s %9s  (%.2f, %.2f, %.2f)%s%s%n", b.name(),
                     b.plan().prototype().name(),
                     b.isStatic() ? "static" : String.format(Locale.ROOT, "%.1f g",
                             b.massProperties().mass()),
-                    c.x(), c.y(), c.z(), connectors(w, b));
+                    c.x(), c.y(), c.z(), contactFriction(b), connectors(w, b));
             for (org.graspsim.physics.MeshInfo m : b.meshes()) {
                 out.printf(Locale.ROOT, "      mesh %s: %d vertices, %d triangles%s, %s%s%s"
                         + " (read and prepared in %.3f s)%n",
@@ -134,11 +134,25 @@ final class CheckCommand implements Callable<Integer> {
             Vec3 a = p.axis();
             String name = j.name() + JointNames.shadowName(j.name()).map(n -> " (" + n + ")")
                     .orElse("");
-            out.printf(Locale.ROOT, "  %-28s %-6s %s -> %s, axis (%.3f, %.3f, %.3f)%s%n",
+            out.printf(Locale.ROOT, "  %-28s %-6s %s -> %s, axis (%.3f, %.3f, %.3f)%s%s%n",
                     name, p.type().xmlName(), p.parentBody(), p.childBody(), a.x(), a.y(),
                     a.z(), p.limit().map(l -> String.format(Locale.ROOT, ", limits %.1f .. %.1f",
-                            l.lower(), l.upper())).orElse(""));
+                            l.lower(), l.upper())).orElse(""), friction(p));
         }
+    }
+
+    /** Static and kinetic friction of a body when they differ (issue 19), else empty. */
+    private static String contactFriction(PhysicsBody b) {
+        var m = b.plan().prototype().material();
+        return m.hasKineticFriction() ? String.format(Locale.ROOT,
+                "  friction static %s kinetic %s", m.friction(), m.kineticFriction()) : "";
+    }
+
+    /** The joint friction part of a joint's line (issue 19), empty when it has none. */
+    private static String friction(JointPlan p) {
+        return p.friction().isNone() ? "" : String.format(Locale.ROOT,
+                ", friction coulomb %s N·m viscous %s N·m·s/rad",
+                p.friction().coulomb(), p.friction().viscous());
     }
 
     private static String connectors(AssembledWorld w, PhysicsBody b) {
