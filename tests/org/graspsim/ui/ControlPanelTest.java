@@ -63,7 +63,8 @@ class ControlPanelTest {
         runner = SimulationRunner.start(sw.simulator(),
                 RunnerSettings.realTimeRunning().withRealTime(false));
         window = PanelWindow.open(PanelSetup.forSimulation(
-                new SimulationSession(runner, sw, "hand.xml"), r), "test panel", errors);
+                new SimulationSession(runner, sw, "hand.xml",
+                        root -> org.graspsim.robot.sim.SimulatedRobot.attach(sw, root)), r), "test panel", errors);
         return r;
     }
 

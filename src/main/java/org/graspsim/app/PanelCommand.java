@@ -101,7 +101,8 @@ final class PanelCommand implements java.util.concurrent.Callable<Integer> {
                 SimulationRunner r = SimulationRunner.start(sw.simulator(),
                         paused ? settings.paused() : settings);
                 PanelWindow window = PanelWindow.open(PanelSetup.forSimulation(
-                        new SimulationSession(r, sw, name), robot), "graspsim panel: "
+                        new SimulationSession(r, sw, name,
+                                root -> SimulatedRobot.attach(sw, root)), robot), "graspsim panel: "
                         + name)) {
             runner = r;
             shown.set(window);

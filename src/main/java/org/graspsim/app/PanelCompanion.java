@@ -40,7 +40,8 @@ final class PanelCompanion implements GuiCompanion {
     @Override
     public Handle open(SimulationRunner runner, SimulatedWorld world, String worldName,
             org.graspsim.ui.ViewSwitches view) {
-        SimulationSession session = new SimulationSession(runner, world, worldName);
+        SimulationSession session = new SimulationSession(runner, world, worldName,
+                root -> org.graspsim.robot.sim.SimulatedRobot.attach(world, root));
         Optional<SimulatedRobot> robot = attach(runner, world);
         PanelSetup setup = robot.map(r -> PanelSetup.forSimulation(session, r)).orElseGet(() ->
                 PanelSetup.withoutRobot(session, "no robot joints below '" + root + "' in "

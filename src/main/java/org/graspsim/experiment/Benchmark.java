@@ -244,9 +244,15 @@ public final class Benchmark {
         return (peak - before) / 1e6;
     }
 
+    /** NaN (with a note on the progress stream) when the free world has no PA10 with a palm. */
     private double ikSolveMs() {
-        var tree = new org.graspsim.kinematics.KinematicTree(
-                org.graspsim.world.WorldLoader.load(settings.freeWorld()));
+        var world = org.graspsim.world.WorldLoader.load(settings.freeWorld());
+        if (world.body("hand/palm").isEmpty()) {
+            progress.println("  ik_solve_ms: " + settings.freeWorld() + " has no hand/palm on a"
+                    + " PA10; not measured");
+            return Double.NaN;
+        }
+        var tree = new org.graspsim.kinematics.KinematicTree(world);
         return medianOf(() -> org.graspsim.kinematics.IkTiming.meanSolveMs(tree, "hand/palm",
                 1000));
     }

@@ -142,10 +142,18 @@ public record StateSnapshot(String world, Simulator.Clock clock, int iterations,
         if (!problems.isEmpty()) {
             throw new InputFileException(problems);
         }
+        List<String> inexact;
+        try {
+            inexact = w.physics().restoreState(physics);
+        } catch (IllegalArgumentException e) {
+            // an engine's own arrays of the wrong layout: the file was altered
+            throw new InputFileException(SourceLocation.of(source), "the state does not fit the "
+                    + w.physics().engine() + " engine's layout (an altered file?): "
+                    + e.getMessage());
+        }
         Simulator sim = w.simulator();
         sim.restoreClock(clock);
         sim.setIterations(iterations);
-        List<String> inexact = w.physics().restoreState(physics);
         couplings.forEach((n, s) -> d.couplings().get(n).restore(s));
         sensors.forEach((n, s) -> liveSensors.get(n).restore(s));
         actuators.forEach((n, s) -> d.actuators().get(n).restore(s));

@@ -25,7 +25,8 @@ import org.graspsim.world.Shape;
  *       {@code sliderOvershoot} cm), or a joint's two frames are more than {@code separation} cm
  *       apart (a link torn off);
  *   <li>a dynamic body's centre of mass, after being above the top face of a static box whose
- *       faces point up (a floor, a table top) and within its footprint, is more than
+ *       faces point up (a floor, a table top; not a static body a joint is attached to, which
+ *       is a robot's base) and within its footprint, is more than
  *       {@code floorDepth} cm below that face while still within the footprint: it fell through;
  *       and a dynamic body that started above the lowest such box's top is never more than
  *       {@code floorDepth} below it, anywhere (nothing falls below the world's floor).
@@ -65,8 +66,15 @@ final class DivergenceGuard {
         this.limits = limits;
         this.all = List.copyOf(physics.bodies().values());
         this.joints = List.copyOf(physics.joints().values());
+        java.util.Set<String> jointed = new java.util.HashSet<>();
+        for (PhysicsJoint j : joints) {
+            jointed.add(j.parent().name());
+            jointed.add(j.child().name());
+        }
         for (PhysicsBody b : all) {
-            if (b.isStatic()) {
+            if (b.isStatic() && !jointed.contains(b.name())) {
+                // a static body a joint is attached to is a robot's base, not a floor: the
+                // robot's own links move below its top face (a curling finger under a palm)
                 addFloors(b);
             } else if (!b.isKinematic()) {
                 dynamic.add(b);

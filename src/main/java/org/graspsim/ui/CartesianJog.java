@@ -26,7 +26,7 @@ import org.graspsim.kinematics.Pa10Ik;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.Robot;
 import org.graspsim.robot.RobotException;
-import org.graspsim.robot.sim.SimulatedRobot;
+import org.graspsim.world.JointNames;
 import org.graspsim.world.JointPlan;
 
 /**
@@ -73,7 +73,7 @@ final class CartesianJog {
         for (JointPlan j : tree.chain(body)) {
             robots.forEach((root, r) -> {
                 if (j.name().startsWith(root + "/")) {
-                    String n = SimulatedRobot.robotName(root, j.name());
+                    String n = JointNames.robotName(root, j.name());
                     r.joints().stream().filter(x -> x.name().equals(n)).findFirst()
                             .ifPresent(x -> drives.put(j.name(), x));
                 }
@@ -112,7 +112,7 @@ final class CartesianJog {
      * @return the jog, or empty when the world has no such arm
      */
     static Optional<CartesianJog> forSimulation(SimulationSession session,
-            Optional<Robot> panelRobot, ErrorReporter errors, List<SimulatedRobot> attached) {
+            Optional<Robot> panelRobot, ErrorReporter errors, List<Robot> attached) {
         KinematicTree tree = new KinematicTree(session.world().world());
         String body = "hand/palm";
         if (!tree.hasBody(body)) {
@@ -135,14 +135,14 @@ final class CartesianJog {
         for (String root : roots) {
             Optional<Robot> mine = panelRobot.filter(r -> r.joints().stream().anyMatch(j ->
                     tree.chain(body).stream().anyMatch(p -> p.name().startsWith(root + "/")
-                            && SimulatedRobot.robotName(root, p.name()).equals(j.name()))));
+                            && JointNames.robotName(root, p.name()).equals(j.name()))));
             if (mine.isPresent()) {
                 robots.put(root, mine.get());
                 continue;
             }
             try {
-                SimulatedRobot r = session.runner().call(s -> SimulatedRobot.attach(
-                        session.world(), root)).get(5, java.util.concurrent.TimeUnit.SECONDS);
+                Robot r = session.runner().call(s -> session.robots().attach(root))
+                        .get(5, java.util.concurrent.TimeUnit.SECONDS);
                 attached.add(r);
                 robots.put(root, r);
             } catch (java.util.concurrent.ExecutionException

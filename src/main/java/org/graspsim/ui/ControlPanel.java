@@ -54,7 +54,7 @@ final class ControlPanel {
     private boolean robotFailed;
     /** the palm's Cartesian jog, where the world has a PA10 carrying hand/palm */
     private final Optional<CartesianJog> jog;
-    private final List<org.graspsim.robot.sim.SimulatedRobot> jogRobots = new ArrayList<>();
+    private final List<Robot> jogRobots = new ArrayList<>();
     private final Optional<ViewSwitches> view;
     private final java.util.EnumMap<ViewSwitches.Switch, javax.swing.JCheckBox> viewBoxes =
             new java.util.EnumMap<>(ViewSwitches.Switch.class);
@@ -196,7 +196,7 @@ final class ControlPanel {
      */
     void shutDown() {
         glove.ifPresent(GloveControls::stopNow);
-        jogRobots.forEach(org.graspsim.robot.sim.SimulatedRobot::close);
+        jogRobots.forEach(Robot::close);
         RuntimeException failed = null;
         if (simulation.isPresent()) {
             try {
