@@ -120,7 +120,7 @@ final class InventorParser {
     private InventorNode node() {
         Token t = in.next();
         if (t.kind() == Kind.WORD && t.text().equals("USE")) {
-            Token name = expectWord("a name after USE");
+            Token name = in.expectWord("a name after USE");
             InventorNode n = defs.get(name.text());
             if (n == null) {
                 throw in.error(name, "USE of undefined name '" + name.text()
@@ -130,7 +130,7 @@ final class InventorParser {
         }
         String defName = null;
         if (t.kind() == Kind.WORD && t.text().equals("DEF")) {
-            defName = expectWord("a name after DEF").text();
+            defName = in.expectWord("a name after DEF").text();
             t = in.next();
         }
         if (t.kind() != Kind.WORD || in.peek().kind() != Kind.OPEN_BRACE) {
@@ -145,13 +145,6 @@ final class InventorParser {
         return n;
     }
 
-    private Token expectWord(String what) {
-        Token t = in.next();
-        if (t.kind() != Kind.WORD) {
-            throw in.error(t, "expected " + what + ", found " + InventorTokens.describe(t));
-        }
-        return t;
-    }
 
     /** The node's contents after its '{', up to and including its '}'. */
     private InventorNode body(Token type) {
@@ -243,7 +236,7 @@ final class InventorParser {
     private void skipFieldValue() {
         Token t = in.peek();
         if (t.kind() == Kind.OPEN_BRACKET) {
-            skipBalanced(in.next());
+            in.skipBalanced(in.next());
             return;
         }
         if (startsNode()) {
@@ -263,26 +256,9 @@ final class InventorParser {
         }
     }
 
-    /** Skips from an opening brace or bracket (already read) through its partner. */
-    private void skipBalanced(Token open) {
-        int depth = 1;
-        while (depth > 0) {
-            Token t = in.next();
-            switch (t.kind()) {
-                case OPEN_BRACE, OPEN_BRACKET -> depth++;
-                case CLOSE_BRACE, CLOSE_BRACKET -> depth--;
-                case END -> throw in.error(t, "unexpected end of file inside the block opened at"
-                        + " line " + open.line() + "; expected a closing '"
-                        + (open.kind() == Kind.OPEN_BRACE ? "}" : "]") + "'");
-                default -> {
-                    // inside the skipped block
-                }
-            }
-        }
-    }
 
     private InventorNode skipped(Token type) {
-        skipBalanced(type);
+        in.skipBalanced(type);
         context.skippedFirst.putIfAbsent(type.text(), in.where(type));
         context.skippedCount.merge(type.text(), 1, Integer::sum);
         return new InventorNode.Skipped(type.text());
@@ -299,13 +275,13 @@ final class InventorParser {
         Affine[] matrix = {Affine.IDENTITY};
         fields(type, f -> {
             switch (f.text()) {
-                case "translation" -> t[0] = vec3(f);
-                case "rotation" -> r[0] = rotation(f);
-                case "scaleFactor" -> s[0] = vec3(f);
-                case "scaleOrientation" -> so[0] = rotation(f);
-                case "center" -> c[0] = vec3(f);
+                case "translation" -> t[0] = in.vec3(f);
+                case "rotation" -> r[0] = in.rotation(f);
+                case "scaleFactor" -> s[0] = in.vec3(f);
+                case "scaleOrientation" -> so[0] = in.rotation(f);
+                case "center" -> c[0] = in.vec3(f);
                 case "axis" -> axis[0] = axisName(f);
-                case "angle" -> angle[0] = number(f);
+                case "angle" -> angle[0] = in.number(f);
                 case "matrix" -> matrix[0] = matrix(f);
                 default -> {
                     return false;
@@ -331,7 +307,7 @@ final class InventorParser {
     }
 
     private String axisName(Token field) {
-        Token t = expectWord("X, Y or Z for field 'axis'");
+        Token t = in.expectWord("X, Y or Z for field 'axis'");
         if (!t.text().equals("X") && !t.text().equals("Y") && !t.text().equals("Z")) {
             throw in.error(t, "expected X, Y or Z for field 'axis', found '" + t.text() + "'");
         }
@@ -340,7 +316,7 @@ final class InventorParser {
 
     /** Inventor's matrix is written row by row for row vectors: p' = p M, translation last. */
     private Affine matrix(Token field) {
-        double[] m = numbers(field, 16, 16);
+        double[] m = in.numbers(field, 16, 16);
         return new Affine(new Mat3(
                 m[0], m[4], m[8], m[1], m[5], m[9], m[2], m[6], m[10]),
                 new Vec3(m[12], m[13], m[14]));
@@ -351,7 +327,7 @@ final class InventorParser {
         String field = type.text().equals("Coordinate3") ? "point" : "vertex";
         fields(type, f -> {
             if (f.text().equals(field)) {
-                pts[0] = numbers(f, 3, -1);
+                pts[0] = in.numbers(f, 3, -1);
                 return true;
             }
             return false;
@@ -365,7 +341,7 @@ final class InventorParser {
         InventorNode.Coordinates[] own = {null};
         fields(type, f -> switch (f.text()) {
             case "coordIndex" -> {
-                ints(f, index, lines);
+                in.ints(f, index, lines);
                 yield true;
             }
             case "vertexProperty" -> {
@@ -384,11 +360,11 @@ final class InventorParser {
         InventorNode.Coordinates[] own = {null};
         fields(type, f -> switch (f.text()) {
             case "numVertices" -> {
-                ints(f, counts, new IntList());
+                in.ints(f, counts, new IntList());
                 yield true;
             }
             case "startIndex" -> {
-                start[0] = (int) number(f);
+                start[0] = (int) in.number(f);
                 yield true;
             }
             case "vertexProperty" -> {
@@ -434,7 +410,7 @@ final class InventorParser {
             if (slot < 0) {
                 return false;
             }
-            double x = number(f);
+            double x = in.number(f);
             if (!(x > 0)) {
                 throw in.error(f, "field '" + f.text() + "' of " + type.text() + " must be > 0,"
                         + " was " + x);
@@ -489,124 +465,11 @@ final class InventorParser {
         return parseFile(target, context);
     }
 
-    private double number(Token field) {
-        Token t = in.next();
-        return parseNumber(field, t);
-    }
 
-    private double parseNumber(Token field, Token t) {
-        if (t.kind() == Kind.WORD) {
-            try {
-                double d = Double.parseDouble(t.text());
-                if (Double.isFinite(d)) {
-                    return d;
-                }
-            } catch (NumberFormatException e) {
-                // reported below
-            }
-        }
-        throw in.error(t, "expected a number for field '" + field.text() + "', found "
-                + InventorTokens.describe(t));
-    }
 
-    private Vec3 vec3(Token field) {
-        double[] v = numbers(field, 3, 3);
-        return new Vec3(v[0], v[1], v[2]);
-    }
 
-    /** axis x y z and an angle in radians; a zero axis means no rotation. */
-    private Quat rotation(Token field) {
-        double[] v = numbers(field, 4, 4);
-        Vec3 axis = new Vec3(v[0], v[1], v[2]);
-        if (axis.length() < 1e-12 || v[3] == 0) {
-            return Quat.IDENTITY;
-        }
-        return Quat.fromAxisAngle(axis, v[3]);
-    }
 
-    /**
-     * Reads numbers: a single group of {@code group} values, or a bracketed list of whole groups.
-     *
-     * @param exact the required total, or -1 for any multiple of group
-     */
-    private double[] numbers(Token field, int group, int exact) {
-        DoubleList out = new DoubleList();
-        if (in.at(Kind.OPEN_BRACKET)) {
-            Token open = in.next();
-            while (!in.at(Kind.CLOSE_BRACKET)) {
-                if (in.at(Kind.END)) {
-                    throw in.error(in.peek(), "unexpected end of file in the list of field '"
-                            + field.text() + "' opened at line " + open.line()
-                            + "; expected ']'");
-                }
-                out.add(parseNumber(field, in.next()));
-            }
-            in.next();
-        } else {
-            for (int i = 0; i < group; i++) {
-                out.add(parseNumber(field, in.next()));
-            }
-        }
-        if (out.size() % group != 0 || (exact >= 0 && out.size() != exact)) {
-            throw in.error(field, "field '" + field.text() + "' has " + out.size()
-                    + " numbers; expected " + (exact >= 0 ? String.valueOf(exact)
-                            : "a multiple of " + group));
-        }
-        return out.toArray();
-    }
 
-    /** A growable list of doubles. */
-    private static final class DoubleList {
-        private double[] data = new double[48];
-        private int size;
 
-        void add(double v) {
-            if (size == data.length) {
-                data = java.util.Arrays.copyOf(data, size * 2);
-            }
-            data[size++] = v;
-        }
 
-        int size() {
-            return size;
-        }
-
-        double[] toArray() {
-            return java.util.Arrays.copyOf(data, size);
-        }
-    }
-
-    /** Reads one integer or a bracketed list, with the line of each. */
-    private void ints(Token field, IntList out, IntList lines) {
-        if (in.at(Kind.OPEN_BRACKET)) {
-            Token open = in.next();
-            while (!in.at(Kind.CLOSE_BRACKET)) {
-                if (in.at(Kind.END)) {
-                    throw in.error(in.peek(), "unexpected end of file in the list of field '"
-                            + field.text() + "' opened at line " + open.line()
-                            + "; expected ']'");
-                }
-                Token t = in.next();
-                out.add(parseInt(field, t));
-                lines.add(t.line());
-            }
-            in.next();
-        } else {
-            Token t = in.next();
-            out.add(parseInt(field, t));
-            lines.add(t.line());
-        }
-    }
-
-    private int parseInt(Token field, Token t) {
-        if (t.kind() == Kind.WORD) {
-            try {
-                return Integer.parseInt(t.text());
-            } catch (NumberFormatException e) {
-                // reported below
-            }
-        }
-        throw in.error(t, "expected an integer for field '" + field.text() + "', found "
-                + InventorTokens.describe(t));
-    }
 }

@@ -3,6 +3,9 @@ package org.graspsim.mesh;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import org.graspsim.core.math.Mat3;
+import org.graspsim.core.math.Quat;
+import org.graspsim.core.math.Vec3;
 import org.graspsim.core.InputFileException;
 import org.graspsim.core.SourceLocation;
 
@@ -143,4 +146,154 @@ final class InventorTokens {
             default -> "'" + t.text() + "'";
         };
     }
+
+    // ---- field values, as Open Inventor and VRML 2.0 write them alike ----------------------
+
+    Token expectWord(String what) {
+        Token t = next();
+        if (t.kind() != Kind.WORD) {
+            throw error(t, "expected " + what + ", found " + InventorTokens.describe(t));
+        }
+        return t;
+    }
+
+    /** Skips from an opening brace or bracket (already read) through its partner. */
+    void skipBalanced(Token open) {
+        int depth = 1;
+        while (depth > 0) {
+            Token t = next();
+            switch (t.kind()) {
+                case OPEN_BRACE, OPEN_BRACKET -> depth++;
+                case CLOSE_BRACE, CLOSE_BRACKET -> depth--;
+                case END -> throw error(t, "unexpected end of file inside the block opened at"
+                        + " line " + open.line() + "; expected a closing '"
+                        + (open.kind() == Kind.OPEN_BRACE ? "}" : "]") + "'");
+                default -> {
+                    // inside the skipped block
+                }
+            }
+        }
+    }
+
+    double number(Token field) {
+        Token t = next();
+        return parseNumber(field, t);
+    }
+
+    double parseNumber(Token field, Token t) {
+        if (t.kind() == Kind.WORD) {
+            try {
+                double d = Double.parseDouble(t.text());
+                if (Double.isFinite(d)) {
+                    return d;
+                }
+            } catch (NumberFormatException e) {
+                // reported below
+            }
+        }
+        throw error(t, "expected a number for field '" + field.text() + "', found "
+                + InventorTokens.describe(t));
+    }
+
+    Vec3 vec3(Token field) {
+        double[] v = numbers(field, 3, 3);
+        return new Vec3(v[0], v[1], v[2]);
+    }
+
+    /** axis x y z and an angle in radians; a zero axis means no rotation. */
+    Quat rotation(Token field) {
+        double[] v = numbers(field, 4, 4);
+        Vec3 axis = new Vec3(v[0], v[1], v[2]);
+        if (axis.length() < 1e-12 || v[3] == 0) {
+            return Quat.IDENTITY;
+        }
+        return Quat.fromAxisAngle(axis, v[3]);
+    }
+
+    /**
+     * Reads numbers: a single group of {@code group} values, or a bracketed list of whole groups.
+     *
+     * @param exact the required total, or -1 for any multiple of group
+     */
+    double[] numbers(Token field, int group, int exact) {
+        DoubleList out = new DoubleList();
+        if (at(Kind.OPEN_BRACKET)) {
+            Token open = next();
+            while (!at(Kind.CLOSE_BRACKET)) {
+                if (at(Kind.END)) {
+                    throw error(peek(), "unexpected end of file in the list of field '"
+                            + field.text() + "' opened at line " + open.line()
+                            + "; expected ']'");
+                }
+                out.add(parseNumber(field, next()));
+            }
+            next();
+        } else {
+            for (int i = 0; i < group; i++) {
+                out.add(parseNumber(field, next()));
+            }
+        }
+        if (out.size() % group != 0 || (exact >= 0 && out.size() != exact)) {
+            throw error(field, "field '" + field.text() + "' has " + out.size()
+                    + " numbers; expected " + (exact >= 0 ? String.valueOf(exact)
+                            : "a multiple of " + group));
+        }
+        return out.toArray();
+    }
+
+    /** Reads one integer or a bracketed list, with the line of each. */
+    void ints(Token field, IntList out, IntList lines) {
+        if (at(Kind.OPEN_BRACKET)) {
+            Token open = next();
+            while (!at(Kind.CLOSE_BRACKET)) {
+                if (at(Kind.END)) {
+                    throw error(peek(), "unexpected end of file in the list of field '"
+                            + field.text() + "' opened at line " + open.line()
+                            + "; expected ']'");
+                }
+                Token t = next();
+                out.add(parseInt(field, t));
+                lines.add(t.line());
+            }
+            next();
+        } else {
+            Token t = next();
+            out.add(parseInt(field, t));
+            lines.add(t.line());
+        }
+    }
+
+    int parseInt(Token field, Token t) {
+        if (t.kind() == Kind.WORD) {
+            try {
+                return Integer.parseInt(t.text());
+            } catch (NumberFormatException e) {
+                // reported below
+            }
+        }
+        throw error(t, "expected an integer for field '" + field.text() + "', found "
+                + InventorTokens.describe(t));
+    }
+
+    /** A growable list of doubles. */
+    private static final class DoubleList {
+        private double[] data = new double[48];
+        private int size;
+
+        void add(double v) {
+            if (size == data.length) {
+                data = java.util.Arrays.copyOf(data, size * 2);
+            }
+            data[size++] = v;
+        }
+
+        int size() {
+            return size;
+        }
+
+        double[] toArray() {
+            return java.util.Arrays.copyOf(data, size);
+        }
+    }
+
 }

@@ -121,20 +121,20 @@ final class VrmlParser {
         switch (word) {
             case "PROTO" -> {
                 Token at = in.next();
-                Token name = expectWord("a name after PROTO");
+                Token name = in.expectWord("a name after PROTO");
                 expect(Kind.OPEN_BRACKET, "'[' opening the PROTO's interface");
-                skipBalanced(in.next());
+                in.skipBalanced(in.next());
                 expect(Kind.OPEN_BRACE, "'{' opening the PROTO's body");
-                skipBalanced(in.next());
+                in.skipBalanced(in.next());
                 context.warnings.add(new Problem(in.where(at), "skipped PROTO " + name.text()
                         + "; prototypes are not supported, its instances are skipped"));
                 return true;
             }
             case "EXTERNPROTO" -> {
                 Token at = in.next();
-                Token name = expectWord("a name after EXTERNPROTO");
+                Token name = in.expectWord("a name after EXTERNPROTO");
                 expect(Kind.OPEN_BRACKET, "'[' opening the EXTERNPROTO's interface");
-                skipBalanced(in.next());
+                in.skipBalanced(in.next());
                 strings(name);
                 context.warnings.add(new Problem(in.where(at), "skipped EXTERNPROTO "
                         + name.text() + "; prototypes are not supported, its instances are"
@@ -143,12 +143,12 @@ final class VrmlParser {
             }
             case "ROUTE" -> {
                 in.next();
-                expectWord("a field after ROUTE");
-                Token to = expectWord("TO");
+                in.expectWord("a field after ROUTE");
+                Token to = in.expectWord("TO");
                 if (!to.text().equals("TO")) {
                     throw in.error(to, "expected TO in ROUTE, found '" + to.text() + "'");
                 }
-                expectWord("a field after TO");
+                in.expectWord("a field after TO");
                 return true;
             }
             default -> {
@@ -171,7 +171,7 @@ final class VrmlParser {
             return null;
         }
         if (t.kind() == Kind.WORD && t.text().equals("USE")) {
-            Token name = expectWord("a name after USE");
+            Token name = in.expectWord("a name after USE");
             VrmlNode n = defs.get(name.text());
             if (n == null) {
                 throw in.error(name, "USE of undefined name '" + name.text()
@@ -181,7 +181,7 @@ final class VrmlParser {
         }
         String defName = null;
         if (t.kind() == Kind.WORD && t.text().equals("DEF")) {
-            defName = expectWord("a name after DEF").text();
+            defName = in.expectWord("a name after DEF").text();
             t = in.next();
         }
         if (t.kind() != Kind.WORD || in.peek().kind() != Kind.OPEN_BRACE) {
@@ -196,13 +196,6 @@ final class VrmlParser {
         return n;
     }
 
-    private Token expectWord(String what) {
-        Token t = in.next();
-        if (t.kind() != Kind.WORD) {
-            throw in.error(t, "expected " + what + ", found " + InventorTokens.describe(t));
-        }
-        return t;
-    }
 
     /** The node's fields after its '{', up to and including its '}'. */
     private VrmlNode body(Token type) {
@@ -262,7 +255,7 @@ final class VrmlParser {
     private void skipFieldValue() {
         Token t = in.peek();
         if (t.kind() == Kind.OPEN_BRACKET) {
-            skipBalanced(in.next());
+            in.skipBalanced(in.next());
             return;
         }
         if (startsNode()) {
@@ -289,26 +282,9 @@ final class VrmlParser {
                 || in.peek(1).kind() == Kind.OPEN_BRACE;
     }
 
-    /** Skips from an opening brace or bracket (already read) through its partner. */
-    private void skipBalanced(Token open) {
-        int depth = 1;
-        while (depth > 0) {
-            Token t = in.next();
-            switch (t.kind()) {
-                case OPEN_BRACE, OPEN_BRACKET -> depth++;
-                case CLOSE_BRACE, CLOSE_BRACKET -> depth--;
-                case END -> throw in.error(t, "unexpected end of file inside the block opened at"
-                        + " line " + open.line() + "; expected a closing '"
-                        + (open.kind() == Kind.OPEN_BRACE ? "}" : "]") + "'");
-                default -> {
-                    // inside the skipped block
-                }
-            }
-        }
-    }
 
     private VrmlNode skipped(Token type) {
-        skipBalanced(type);
+        in.skipBalanced(type);
         String key = UNSUPPORTED_GEOMETRY.contains(type.text())
                 ? type.text() + " (geometry this reader does not support)" : type.text();
         context.skippedFirst.putIfAbsent(key, in.where(type));
@@ -325,11 +301,11 @@ final class VrmlParser {
         List<VrmlNode> children = new ArrayList<>();
         fields(type, f -> {
             switch (f.text()) {
-                case "translation" -> t[0] = vec3(f);
-                case "rotation" -> r[0] = rotation(f);
+                case "translation" -> t[0] = in.vec3(f);
+                case "rotation" -> r[0] = in.rotation(f);
                 case "scale" -> s[0] = scale(f);
-                case "scaleOrientation" -> so[0] = rotation(f);
-                case "center" -> c[0] = vec3(f);
+                case "scaleOrientation" -> so[0] = in.rotation(f);
+                case "center" -> c[0] = in.vec3(f);
                 case "children" -> children.addAll(nodes(f));
                 default -> {
                     return false;
@@ -416,7 +392,7 @@ final class VrmlParser {
         boolean[] convex = {true};
         fields(type, f -> {
             switch (f.text()) {
-                case "coordIndex" -> ints(f, index, lines);
+                case "coordIndex" -> in.ints(f, index, lines);
                 case "coord" -> coord[0] = coordinateNode(f);
                 case "ccw" -> ccw[0] = bool(f);
                 case "convex" -> convex[0] = bool(f);
@@ -445,7 +421,7 @@ final class VrmlParser {
         double[][] pts = {new double[0]};
         fields(type, f -> {
             if (f.text().equals("point")) {
-                pts[0] = numbers(f, 3, -1);
+                pts[0] = in.numbers(f, 3, -1);
                 return true;
             }
             return false;
@@ -611,7 +587,7 @@ final class VrmlParser {
     }
 
     private double positive(Token field, Token type) {
-        double x = parseNumber(field, in.next());
+        double x = in.parseNumber(field, in.next());
         if (!(x > 0)) {
             throw in.error(field, "field '" + field.text() + "' of " + type.text()
                     + " must be > 0, was " + x);
@@ -620,7 +596,7 @@ final class VrmlParser {
     }
 
     private Vec3 positiveVec3(Token field, Token type) {
-        Vec3 v = vec3(field);
+        Vec3 v = in.vec3(field);
         if (!(v.x() > 0 && v.y() > 0 && v.z() > 0)) {
             throw in.error(field, "field '" + field.text() + "' of " + type.text()
                     + " must be > 0 in x, y and z, was " + v);
@@ -629,7 +605,7 @@ final class VrmlParser {
     }
 
     private Vec3 scale(Token field) {
-        Vec3 v = vec3(field);
+        Vec3 v = in.vec3(field);
         if (v.x() == 0 || v.y() == 0 || v.z() == 0) {
             throw in.error(field, "field 'scale' must not be 0 in any axis (it flattens the"
                     + " shape to no volume), was " + v);
@@ -637,90 +613,8 @@ final class VrmlParser {
         return v;
     }
 
-    private double parseNumber(Token field, Token t) {
-        if (t.kind() == Kind.WORD) {
-            try {
-                double d = Double.parseDouble(t.text());
-                if (Double.isFinite(d)) {
-                    return d;
-                }
-            } catch (NumberFormatException e) {
-                // reported below
-            }
-        }
-        throw in.error(t, "expected a number for field '" + field.text() + "', found "
-                + InventorTokens.describe(t));
-    }
 
-    private Vec3 vec3(Token field) {
-        double[] v = numbers(field, 3, 3);
-        return new Vec3(v[0], v[1], v[2]);
-    }
 
-    /** axis x y z and an angle in radians; a zero axis means no rotation. */
-    private Quat rotation(Token field) {
-        double[] v = numbers(field, 4, 4);
-        Vec3 axis = new Vec3(v[0], v[1], v[2]);
-        if (axis.length() < 1e-12 || v[3] == 0) {
-            return Quat.IDENTITY;
-        }
-        return Quat.fromAxisAngle(axis, v[3]);
-    }
 
-    /**
-     * Reads numbers: a single group of {@code group} values, or a bracketed list of whole groups.
-     *
-     * @param exact the required total, or -1 for any multiple of group
-     */
-    private double[] numbers(Token field, int group, int exact) {
-        List<Double> out = new ArrayList<>();
-        if (in.at(Kind.OPEN_BRACKET)) {
-            Token open = in.next();
-            while (!in.at(Kind.CLOSE_BRACKET)) {
-                if (in.at(Kind.END)) {
-                    throw in.error(in.peek(), "unexpected end of file in the list of field '"
-                            + field.text() + "' opened at line " + open.line()
-                            + "; expected ']'");
-                }
-                out.add(parseNumber(field, in.next()));
-            }
-            in.next();
-        } else {
-            for (int i = 0; i < group; i++) {
-                out.add(parseNumber(field, in.next()));
-            }
-        }
-        if (out.size() % group != 0 || (exact >= 0 && out.size() != exact)) {
-            throw in.error(field, "field '" + field.text() + "' has " + out.size()
-                    + " numbers; expected " + (exact >= 0 ? String.valueOf(exact)
-                            : "a multiple of " + group));
-        }
-        double[] a = new double[out.size()];
-        for (int i = 0; i < a.length; i++) {
-            a[i] = out.get(i);
-        }
-        return a;
-    }
 
-    /** Reads one integer or a bracketed list, with the line of each. */
-    private void ints(Token field, IntList out, IntList lines) {
-        if (in.at(Kind.OPEN_BRACKET)) {
-            Token open = in.next();
-            while (!in.at(Kind.CLOSE_BRACKET)) {
-                if (in.at(Kind.END)) {
-                    throw in.error(in.peek(), "unexpected end of file in the list of field '"
-                            + field.text() + "' opened at line " + open.line()
-                            + "; expected ']'");
-                }
-                Token t = in.peek();
-                out.add(integer(field));
-                lines.add(t.line());
-            }
-            in.next();
-        } else {
-            Token t = in.peek();
-            out.add(integer(field));
-            lines.add(t.line());
-        }
-    }
 }
