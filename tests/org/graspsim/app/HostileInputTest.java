@@ -148,6 +148,44 @@ class HostileInputTest {
                 "--out", "is a folder");
         userError(run("import-mesh", mesh.toString(), "--mass", "10", "--size", "1e300",
                 "--out", dir.resolve("m.xml").toString()), "--size", "100000 cm");
+        // the verbs that write elsewhere are checked before they load anything too
+        Path file = write("a-file.txt", "x");
+        userError(run("experiment", "arm-swing", "--quick", "--out", file.toString()), "--out",
+                "is a file");
+        userError(run("bench", "--quick", "--out", file.toString()), "--out", "is a file");
+        userError(run("screenshot", ok.toString(), "--out",
+                dir.resolve("missing/shot.png").toString()), "--out", "does not exist");
+        userError(run("grasp", ok.toString(), "--object", "cube", "--report", dir.toString()),
+                "--report", "is a folder");
+    }
+
+    @Test
+    void invalidUtf8InScenarioAndSweepFilesIsLocatedAndNothingElseIsPrinted()
+            throws IOException {
+        for (String root : new String[] {"scenario", "sweep"}) {
+            Path f = dir.resolve(root + "-utf.xml");
+            byte[] head = ("<" + root + ">\n<!-- ").getBytes(java.nio.charset.StandardCharsets.UTF_8);
+            byte[] tail = (" -->\n</" + root + ">\n").getBytes(java.nio.charset.StandardCharsets.UTF_8);
+            byte[] all = new byte[head.length + 2 + tail.length];
+            System.arraycopy(head, 0, all, 0, head.length);
+            all[head.length] = (byte) 0xff;
+            all[head.length + 1] = (byte) 0xfe;
+            System.arraycopy(tail, 0, all, head.length + 2, tail.length);
+            Files.write(f, all);
+            java.io.PrintStream old = System.err;
+            java.io.ByteArrayOutputStream captured = new java.io.ByteArrayOutputStream();
+            System.setErr(new java.io.PrintStream(captured, true,
+                    java.nio.charset.StandardCharsets.UTF_8));
+            Result r;
+            try {
+                r = run(root, f.toString());
+            } finally {
+                System.setErr(old);
+            }
+            assertFalse(captured.toString(java.nio.charset.StandardCharsets.UTF_8)
+                    .contains("[Fatal Error]"), captured.toString());
+            userError(r, f.getFileName() + ":2:6:", "not valid UTF-8");
+        }
     }
 
     @Test

@@ -84,6 +84,7 @@ final class BenchCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
+        OutputPaths.checkFolder(out, "--out");
         for (Path w : List.of(freeWorld, contactWorld)) {
             if (!Files.isRegularFile(w)) {
                 throw new InputException(w + ": no such world file (see --free-world and"

@@ -54,6 +54,7 @@ final class ExperimentCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        OutputPaths.checkFolder(out, "--out");
         Experiment e = Experiments.byName(name);
         if (!Files.isDirectory(worlds)) {
             throw new InputException(worlds + ": no such directory of world files (see"

@@ -72,6 +72,7 @@ final class GraspCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
+        OutputPaths.check(report, "--report");
         if (!(time >= 0) || Double.isInfinite(time)) {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(),
                     "--time must be a finite number of seconds >= 0, was " + time);

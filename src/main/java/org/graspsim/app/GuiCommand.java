@@ -70,6 +70,7 @@ final class GuiCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
+        OutputPaths.check(record, "--record");
         int[] wh = WindowSize.parse(size, spec.commandLine(), "--size");
         List<GuiCompanion> companions = companions();
         AssembledWorld w = WorldLoader.load(world);

@@ -81,4 +81,28 @@ final class OutputPaths {
             }
         }
     }
+
+    /**
+     * Checks an output folder (created when missing): it must not be a file, and a file must be
+     * creatable in it.
+     *
+     * @param folder the folder given (null: nothing to check)
+     * @param option the option that named it, e.g. {@code --out}
+     * @throws InputException naming the option, the folder and what is wrong
+     */
+    static void checkFolder(Path folder, String option) {
+        if (folder == null) {
+            return;
+        }
+        if (Files.exists(folder) && !Files.isDirectory(folder)) {
+            throw new InputException(option + " " + folder + " is a file; give a folder");
+        }
+        try {
+            Files.createDirectories(folder);
+        } catch (IOException | SecurityException | InvalidPathException e) {
+            throw new InputException(option + " " + folder + ": cannot create the folder ("
+                    + e.getMessage() + ")");
+        }
+        check(folder.resolve(".graspsim-write-probe"), option);
+    }
 }

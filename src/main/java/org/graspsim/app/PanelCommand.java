@@ -63,6 +63,7 @@ final class PanelCommand implements java.util.concurrent.Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
+        OutputPaths.check(record, "--record");
         boolean sim = robotSpec.equals("sim");
         if (sim && world == null) {
             throw new ParameterException(spec.commandLine(),

@@ -78,6 +78,7 @@ final class SweepCommand implements Callable<Integer> {
         if (cluster != null && join != null) {
             throw new InputException("give --cluster or --join, not both");
         }
+        OutputPaths.checkFolder(out, "--out");
         int n = workers != null ? workers : Runtime.getRuntime().availableProcessors();
         if (n < 1) {
             throw new InputException("--workers " + n + ": expected a whole number >= 1");

@@ -52,7 +52,7 @@ record XmlNode(String name, SourceLocation where, Map<String, String> attributes
         XMLInputFactory f = SafeXml.inputFactory();
         // undefined entities arrive as ENTITY_REFERENCE events, reported below
         f.setProperty(XMLInputFactory.IS_REPLACING_ENTITY_REFERENCES, false);
-        try (InputStream in = Files.newInputStream(file)) {
+        try (java.io.Reader in = SafeXml.utf8(file, "scenario file")) {
             XMLStreamReader r = f.createXMLStreamReader(in);
             try {
                 return tree(file, r);

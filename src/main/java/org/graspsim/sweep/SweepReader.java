@@ -276,7 +276,7 @@ public final class SweepReader {
     private Node tree() {
         XMLInputFactory f = SafeXml.inputFactory();
         f.setProperty(XMLInputFactory.IS_REPLACING_ENTITY_REFERENCES, false);
-        try (InputStream in = Files.newInputStream(file)) {
+        try (java.io.Reader in = SafeXml.utf8(file, "sweep file")) {
             XMLStreamReader r = f.createXMLStreamReader(in);
             try {
                 Deque<Node> open = new ArrayDeque<>();
@@ -335,7 +335,7 @@ public final class SweepReader {
     }
 
     private void validate() {
-        try (InputStream in = Files.newInputStream(file)) {
+        try (java.io.Reader in = SafeXml.utf8(file, "sweep file")) {
             XMLStreamReader r = SafeXml.inputFactory().createXMLStreamReader(in);
             Validator v = SchemaHolder.SCHEMA.newValidator();
             v.setProperty(XMLConstants.ACCESS_EXTERNAL_DTD, "");
