@@ -83,22 +83,22 @@ class GraspQualitySensorTest {
     /**
      * The held precision grasp of thesis fig. 7.7 (worlds/grasp-fig7.7.xml) with the sensor added
      * to the block's prototype: recorded, read back and exported, the quality channel shows force
-     * closure with a positive epsilon once the fingers hold (the grasp command gives 0.0585 at
-     * 0.5 s).
+     * closure with a positive epsilon once the fingers, closing from the open start, hold it.
      */
     @Test
     void heldGraspIsRecordedAsForceClosure() throws IOException {
         Path root = Path.of(System.getProperty("graspsim.root", ".")).toAbsolutePath();
         String text = Files.readString(root.resolve("worlds/grasp-fig7.7.xml"))
                 .replace("file=\"../models/", "file=\"" + root.resolve("models") + "/")
-                .replace("<friction>0.5</friction>\n  </prototype>", "<friction>0.5</friction>\n"
-                        + "    <sensor type=\"graspquality\" name=\"quality\" every=\"10\"/>\n"
+                .replaceFirst("(<prototype name=\"grasp-block\">(?s:.*?))</prototype>",
+                        "$1  <sensor type=\"graspquality\" name=\"quality\" every=\"10\"/>\n"
                         + "  </prototype>");
         assertTrue(text.contains("graspquality"));
         Path w = dir.resolve("fig77.xml");
         Files.writeString(w, text);
         Path log = dir.resolve("fig77.log.xml");
-        CommandLineTest.Result r = CommandLineTest.run("run", w.toString(), "--duration", "0.3",
+        // the world starts open, the fingers close onto the block on its stand within 1 s
+        CommandLineTest.Result r = CommandLineTest.run("run", w.toString(), "--duration", "1.2",
                 "--record", log.toString(), "--every", "10");
         assertEquals(0, r.code(), r.out() + r.err());
         CommandLineTest.Result info = CommandLineTest.run("log", "info", log.toString());
@@ -111,7 +111,7 @@ class GraspQualitySensorTest {
         assertEquals(0, c.code(), c.out() + c.err());
         List<String> rows = Files.readAllLines(csv);
         String[] last = rows.get(rows.size() - 1).split(",");
-        assertEquals(0.3, Double.parseDouble(last[0]), 1e-9);
+        assertEquals(1.2, Double.parseDouble(last[0]), 1e-9);
         double eps = Double.parseDouble(last[1]);
         assertTrue(eps > 0.02 && eps < 0.2, rows.get(rows.size() - 1));
         assertEquals(1, Double.parseDouble(last[2]));

@@ -333,6 +333,31 @@ public final class UrdfImport {
         out.append("</connector>\n");
     }
 
+    /**
+     * A joint whose limits exclude its URDF zero starts at the nearest limit (graspsim refuses a
+     * start outside the limits; PyBullet would start it at 0 regardless).
+     *
+     * @return an {@code initial} attribute, or nothing when 0 lies within the limits
+     */
+    private static String startPosition(UrdfRobot.Joint j) {
+        if (j.limit().isEmpty() || !Double.isFinite(j.limit().get().lower())
+                || !(j.type() == UrdfRobot.JointType.REVOLUTE
+                || j.type() == UrdfRobot.JointType.PRISMATIC)) {
+            return "";
+        }
+        double f = j.type() == UrdfRobot.JointType.REVOLUTE ? 180 / Math.PI : CM;
+        double lower = j.limit().get().lower() * f;
+        double upper = j.limit().get().upper() * f;
+        if (j.type() == UrdfRobot.JointType.REVOLUTE) {
+            lower = Math.max(-360, lower);
+            upper = Math.min(360, upper);
+        }
+        if (lower <= 0 && 0 <= upper) {
+            return "";
+        }
+        return " initial=\"" + num(lower > 0 ? lower : upper) + "\"";
+    }
+
     // ---- the robot -----------------------------------------------------------------------
 
     private void robotPrototype(List<String> bodies, StringBuilder out) {
@@ -348,7 +373,8 @@ public final class UrdfImport {
             UrdfRobot.Joint j = robot.parentJoint(body).orElseThrow();
             String parentBody = bodyOf.get(j.parent());
             out.append(">\n      <connectTo name=\"").append(xml(jointName(j)))
-                    .append("\" connector=\"").append(xml(connectorName(j))).append("\">")
+                    .append("\" connector=\"").append(xml(connectorName(j))).append("\"")
+                    .append(startPosition(j)).append(">")
                     .append(xml(instanceName(parentBody))).append("</connectTo>\n    </instance>\n");
         }
         devices(out);
