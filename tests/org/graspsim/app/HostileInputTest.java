@@ -153,8 +153,8 @@ class HostileInputTest {
         userError(run("experiment", "arm-swing", "--quick", "--out", file.toString()), "--out",
                 "is a file");
         userError(run("bench", "--quick", "--out", file.toString()), "--out", "is a file");
-        userError(run("screenshot", ok.toString(), "--out",
-                dir.resolve("missing/shot.png").toString()), "--out", "does not exist");
+        userError(run("screenshot", ok.toString(), "--out", dir.toString()), "--out",
+                "is a folder");
         userError(run("grasp", ok.toString(), "--object", "cube", "--report", dir.toString()),
                 "--report", "is a folder");
     }

@@ -72,7 +72,7 @@ final class ScreenshotCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        OutputPaths.check(out, "--out");
+        OutputPaths.check(out, "--out", true); // missing folders are made, as before
         if (!(time >= 0) || Double.isInfinite(time)) {
             throw new ParameterException(spec.commandLine(),
                     "--time must be a finite number of seconds >= 0, was " + time);
