@@ -10,25 +10,17 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.graspsim.record.LogReader;
 import org.graspsim.record.StateFile;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /**
  * A headless run stopped by SIGTERM or SIGINT finishes the step in progress, completes its log,
- * writes the report and the state for the time reached, says so and exits 143 / 130. The jar
- * runs in a subprocess (build it with {@code mvn -B -q -DskipTests package}).
+ * writes the report and the state for the time reached, says so and exits 143 / 130. graspsim
+ * runs in a subprocess started from the tests' class path.
  */
 class RunSignalTest {
     @TempDir
     Path dir;
-
-    private static Path jar() {
-        Path root = Path.of(System.getProperty("graspsim.root", "."));
-        Path jar = root.resolve("target/graspsim.jar");
-        Assumptions.assumeTrue(Files.isRegularFile(jar), "build the jar first: " + jar);
-        return jar;
-    }
 
     private void stopsCleanly(String signal, int expected) throws Exception {
         Path world = dir.resolve("w.xml");
@@ -38,8 +30,9 @@ class RunSignalTest {
         Path state = dir.resolve(signal + ".state.xml");
         Path err = dir.resolve(signal + ".err");
         Process p = new ProcessBuilder(List.of(
-                Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-jar",
-                jar().toString(), "run", world.toString(), "--duration", "100000", "--record",
+                Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-cp",
+                System.getProperty("java.class.path"), "org.graspsim.app.Main", "run",
+                world.toString(), "--duration", "100000", "--record",
                 log.toString(), "--report", report.toString(), "--save-state",
                 state.toString()))
                 .redirectError(err.toFile()).redirectOutput(dir.resolve("out").toFile()).start();
