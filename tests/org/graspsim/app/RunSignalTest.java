@@ -22,6 +22,15 @@ class RunSignalTest {
     @TempDir
     Path dir;
 
+    /** Whether the log holds a step (the output-path check creates and removes it first). */
+    private static boolean started(Path log) {
+        try {
+            return Files.readString(log).contains("<step");
+        } catch (java.io.IOException e) {
+            return false;
+        }
+    }
+
     private void stopsCleanly(String signal, int expected) throws Exception {
         Path world = dir.resolve("w.xml");
         Files.writeString(world, HostileInputTest.CUBE.formatted("", "5 5 5", "10"));
@@ -38,7 +47,7 @@ class RunSignalTest {
                 .redirectError(err.toFile()).redirectOutput(dir.resolve("out").toFile()).start();
         try {
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
-            while (!(Files.exists(log) && Files.readString(log).contains("<step"))) {
+            while (!started(log)) {
                 assertTrue(p.isAlive() && System.nanoTime() < deadline, "the run started");
                 Thread.sleep(50);
             }
