@@ -29,8 +29,9 @@ class GraspSlipTest {
     void theWorldStartsOpenWithNothingOverlappingTheBlock() {
         SimulatedWorld w = SimulatedWorld.load(WORLD);
         // the deepest overlap of any two bodies at load (what `check` prints) is not the block's
-        w.physics().deepestOverlap().ifPresent(c -> assertFalse(c.bodyA().equals("object")
-                || c.bodyB().equals("object"), "the block overlaps at load: " + c));
+        org.graspsim.sim.StartOverlaps.find(w.physics(), 0).stream().findFirst()
+                .ifPresent(o -> assertFalse(o.bodyA().equals("object")
+                        || o.bodyB().equals("object"), "the block overlaps at load: " + o));
         w.simulator().singleStep();
         for (Contact c : w.physics().contacts()) {
             if (c.bodyA().equals(GraspSlip.OBJECT) || c.bodyB().equals(GraspSlip.OBJECT)) {

@@ -2,6 +2,7 @@ package org.graspsim.app;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.graspsim.world.WorldLoader;
@@ -10,6 +11,7 @@ import org.graspsim.physics.PhysicsBody;
 import org.graspsim.physics.PhysicsJoint;
 import org.graspsim.physics.PhysicsWorld;
 import org.graspsim.record.StateReport;
+import org.graspsim.sim.StartOverlaps;
 import org.graspsim.sim.devices.SimulatedWorld;
 import org.graspsim.world.AssembledWorld;
 import org.graspsim.world.ConnectorSpec;
@@ -53,16 +55,16 @@ final class CheckCommand implements Callable<Integer> {
                 + " (loaded and built in %.3f s on the %s engine)%n", world,
                 physics.bodies().size(), physics.joints().size(), w.devices().size(), seconds,
                 physics.engine());
-        out.println(overlap(physics));
-        java.util.List<org.graspsim.sim.StartOverlaps.Overlap> overlaps =
-                org.graspsim.sim.StartOverlaps.find(
-                        org.graspsim.physics.PhysicsBuilder.build(engine.apply(w)),
-                        w.config().divergence().overlap());
-        if (!overlaps.isEmpty()) {
+        // check never steps its world: one collision pass gives every overlap at load
+        List<StartOverlaps.Overlap> overlaps = StartOverlaps.find(physics, 0);
+        out.println(deepest(overlaps));
+        double threshold = w.config().divergence().overlap();
+        List<StartOverlaps.Overlap> deep = overlaps.stream()
+                .filter(o -> o.depth() > threshold).toList();
+        if (!deep.isEmpty()) {
             out.printf(Locale.ROOT, "start overlaps deeper than %.3g cm (the first steps push"
-                    + " these bodies apart, often explosively):%n",
-                    w.config().divergence().overlap());
-            overlaps.forEach(o -> out.println("  " + o));
+                    + " these bodies apart, often explosively):%n", threshold);
+            deep.forEach(o -> out.println("  " + o));
         }
         if (report != null) {
             StateReport.write(sw, world.toString(), report);
@@ -74,13 +76,13 @@ final class CheckCommand implements Callable<Integer> {
     /**
      * The line about the deepest initial overlap of any two bodies.
      *
-     * @param physics the world at load
+     * @param overlaps every overlapping pair at load, deepest first
      * @return e.g. "deepest initial overlap: 1.234 mm between hand/ff/distal and object"
      */
-    static String overlap(PhysicsWorld physics) {
-        return physics.deepestOverlap().map(c -> String.format(Locale.ROOT,
-                "deepest initial overlap: %.3f mm between %s and %s", -c.distance() * 10,
-                c.bodyA(), c.bodyB())).orElse("deepest initial overlap: none (no two bodies"
+    static String deepest(List<StartOverlaps.Overlap> overlaps) {
+        return overlaps.stream().findFirst().map(o -> String.format(Locale.ROOT,
+                "deepest initial overlap: %.3f mm between %s and %s", o.depth() * 10,
+                o.bodyA(), o.bodyB())).orElse("deepest initial overlap: none (no two bodies"
                         + " overlap at load)");
     }
 

@@ -370,25 +370,6 @@ public abstract class PhysicsWorld {
     }
 
     /**
-     * The deepest overlap of any two named bodies where they are now: runs the engine's
-     * collision detection for the current poses (nothing moves) and returns the contact point
-     * with the most negative distance. For {@code check}, which reports how far a world's bodies
-     * overlap at load.
-     *
-     * @return the deepest overlapping contact (distance &lt; 0, cm), or empty if none overlap
-     */
-    public Optional<Contact> deepestOverlap() {
-        checkThread();
-        Contact deepest = null;
-        for (Contact c : contactsNow()) {
-            if (c.distance() < 0 && (deepest == null || c.distance() < deepest.distance())) {
-                deepest = c;
-            }
-        }
-        return Optional.ofNullable(deepest);
-    }
-
-    /**
      * The contact points of the bodies where they are now, by a collision detection pass that
      * moves nothing (the contact cache may be refreshed as the next step would refresh it).
      *
