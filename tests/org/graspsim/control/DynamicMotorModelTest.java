@@ -6,12 +6,6 @@ import org.junit.jupiter.api.Test;
 
 class DynamicMotorModelTest {
     @Test
-    void oneNewtonMetreIsTenMillionInternalUnits() {
-        // 1 kg·m²/s² = 1000 g · 10000 cm² / s²
-        assertEquals(1000.0 * 100 * 100, DynamicMotorModel.toInternalTorque(1), 0.0);
-    }
-
-    @Test
     void frictionSubtractsTheAngleChangeTimesTheFactor() {
         DynamicMotorModel motor = new DynamicMotorModel(1, 1000, 0.2);
         double dt = 0.01;

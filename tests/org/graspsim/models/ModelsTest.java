@@ -279,7 +279,7 @@ class ModelsTest {
             PhysicsJoint j3 = w.physics().joint("hand/ff/J3").orElseThrow();
             // push the finger open (negative J3) from outside, e.g. a hand on the fingertip
             w.simulator().addListener(StepPhase.USER_HOOK,
-                    (s, dt) -> j3.applyTorque(-factor * maxTorque * 1e7));
+                    (s, dt) -> j3.applyTorque(-factor * maxTorque));
             w.simulator().step(0.3);
             double a = deg(w, "hand/ff/J3");
             if (factor < 1) {
@@ -324,7 +324,7 @@ class ModelsTest {
         SimulatedWorld w = hand();
         PhysicsJoint j1 = w.physics().joint("hand/mf/J1").orElseThrow();
         // 0.2 N·m against J1motor's 0.25 N·m
-        w.simulator().addListener(StepPhase.USER_HOOK, (s, dt) -> j1.applyTorque(0.2e7));
+        w.simulator().addListener(StepPhase.USER_HOOK, (s, dt) -> j1.applyTorque(0.2));
         double worst = Double.NEGATIVE_INFINITY;
         for (int i = 0; i < 250; i++) {
             w.simulator().singleStep();
@@ -337,7 +337,7 @@ class ModelsTest {
     void j1StaysBelowJ2WhenATorqueAboveJ1sMotorFlexesTheDistalPhalanx() {
         SimulatedWorld w = hand();
         PhysicsJoint j1 = w.physics().joint("hand/mf/J1").orElseThrow();
-        w.simulator().addListener(StepPhase.USER_HOOK, (s, dt) -> j1.applyTorque(0.4e7));
+        w.simulator().addListener(StepPhase.USER_HOOK, (s, dt) -> j1.applyTorque(0.4));
         double worst = Double.NEGATIVE_INFINITY;
         for (int i = 0; i < 250; i++) {
             w.simulator().singleStep();

@@ -27,6 +27,13 @@ import org.junit.jupiter.params.provider.EnumSource;
 
 /** Physics against closed forms (units: cm, g, s). */
 class PhysicsClosedFormTest {
+    @org.junit.jupiter.api.Test
+    void oneNewtonMetreIsTenMillionInternalUnits() {
+        // 1 kg·m²/s² = 1000 g · 10000 cm² / s²: PhysicsJoint.applyTorque and driveVelocity take
+        // N·m and convert with this one factor
+        assertEquals(1000.0 * 100 * 100, PhysicsJoint.INTERNAL_TORQUE_PER_NEWTON_METRE, 0.0);
+    }
+
     private static final double G = 981;
     private static final double DT = 0.002;
 

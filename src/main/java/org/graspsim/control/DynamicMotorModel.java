@@ -26,9 +26,6 @@ import org.graspsim.core.Checks;
  * <p>Not thread-safe; deterministic.
  */
 public final class DynamicMotorModel {
-    /** Internal torque units (g·cm²/s²) per N·m. */
-    public static final double INTERNAL_TORQUE_PER_NEWTON_METRE = 1e7;
-
     private final double maxTorque;
     private final double maxVelocity;
     private final double frictionFactor;
@@ -50,16 +47,6 @@ public final class DynamicMotorModel {
         }
         this.maxVelocity = maxVelocity;
         this.frictionFactor = Checks.nonNegative(frictionFactor, "frictionFactor");
-    }
-
-    /**
-     * Converts a torque from N·m to the simulator's internal units.
-     *
-     * @param newtonMetres the torque (N·m)
-     * @return the torque (g·cm²/s²)
-     */
-    public static double toInternalTorque(double newtonMetres) {
-        return newtonMetres * INTERNAL_TORQUE_PER_NEWTON_METRE;
     }
 
     /**

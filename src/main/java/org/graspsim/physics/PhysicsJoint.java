@@ -152,11 +152,13 @@ public abstract class PhysicsJoint {
 
     /**
      * Applies a torque about the joint axis for the next step: +τ on the child, −τ on the parent.
+     * In N·m like {@link #driveVelocity}; converted to the engines' internal unit here.
      *
-     * @param torque g·cm²/s² (1 N·m = 1e7)
+     * @param newtonMetres τ (N·m)
      */
-    public void applyTorque(double torque) {
-        Vec3 t = parentFrame().transformVector(Vec3.Z).times(torque);
+    public void applyTorque(double newtonMetres) {
+        Vec3 t = parentFrame().transformVector(Vec3.Z)
+                .times(newtonMetres * INTERNAL_TORQUE_PER_NEWTON_METRE);
         child.applyTorque(t);
         parent.applyTorque(t.times(-1));
     }

@@ -67,8 +67,7 @@ public final class DynamicMotor implements Actuator {
         double v = model.targetVelocity(command, Math.toDegrees(joint.angle()), dt);
         joint.driveVelocity(v, model.maxTorque(), dt);
         if (damping > 0) {
-            joint.applyTorque(-damping * DynamicMotorModel.INTERNAL_TORQUE_PER_NEWTON_METRE
-                    * joint.angularVelocity());
+            joint.applyTorque(-damping * joint.angularVelocity());
         }
     }
 

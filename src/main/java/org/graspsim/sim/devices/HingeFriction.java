@@ -1,6 +1,5 @@
 package org.graspsim.sim.devices;
 
-import org.graspsim.control.DynamicMotorModel;
 import org.graspsim.physics.PhysicsJoint;
 import org.graspsim.world.JointFriction;
 
@@ -64,7 +63,7 @@ final class HingeFriction {
             }
         }
         if (torque != 0) {
-            joint.applyTorque(DynamicMotorModel.toInternalTorque(torque));
+            joint.applyTorque(torque);
         }
     }
 }

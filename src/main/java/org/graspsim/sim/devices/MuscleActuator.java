@@ -1,6 +1,5 @@
 package org.graspsim.sim.devices;
 
-import org.graspsim.control.DynamicMotorModel;
 import org.graspsim.control.muscle.AntagonisticPair;
 import org.graspsim.control.muscle.MuscleChamber;
 import org.graspsim.control.muscle.ValveFlow;
@@ -178,7 +177,7 @@ public final class MuscleActuator implements Actuator {
         }
         double torque = pair.torque(fromNeutral, flexor.pressure() - ATMOSPHERE,
                 extensor.pressure() - ATMOSPHERE) - settings.damping() * omega;
-        joint.applyTorque(DynamicMotorModel.toInternalTorque(torque));
+        joint.applyTorque(torque);
         if (settings.friction() > 0) {
             joint.driveVelocity(0, settings.friction(), dt);
         }
