@@ -44,10 +44,7 @@ final class ArmSwing {
      */
     private static SimulatedWorld withAcceleration(Path file, SimSettings settings,
             double amax, PhysicsEngine engine) {
-        if (!java.nio.file.Files.isRegularFile(file)) {
-            throw new InputException(file + ": no such world file");
-        }
-        AssembledWorld a = WorldLoader.load(file);
+        AssembledWorld a = WorldLoader.load(file); // says so when there is no such file
         List<DevicePlan> devices = new ArrayList<>();
         boolean found = false;
         for (DevicePlan d : a.devices()) {

@@ -111,12 +111,11 @@ final class JBulletWorld extends PhysicsWorld {
     /** Only this body's manifolds become records: cheaper than filtering {@link #contacts()}. */
     @Override
     public List<Contact> contactsOf(String body) {
-        JBulletBody target = jbodies.stream().filter(x -> x.name().equals(body)).findFirst()
-                .orElse(null);
-        if (target == null) {
+        Optional<PhysicsBody> target = body(body);
+        if (target.isEmpty()) {
             return List.of();
         }
-        Object rb = target.rigidBody();
+        Object rb = ((JBulletBody) target.get()).rigidBody();
         List<Contact> out = null;
         int count = dispatcher.getNumManifolds();
         for (int i = 0; i < count; i++) {
