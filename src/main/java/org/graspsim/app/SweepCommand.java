@@ -10,7 +10,6 @@ import org.graspsim.sweep.SweepFile;
 import org.graspsim.sweep.SweepReader;
 import org.graspsim.sweep.VariantExecutor;
 import org.graspsim.sweep.cluster.ClusterExecutor;
-import org.graspsim.sweep.cluster.ClusterSettings;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -47,49 +46,29 @@ final class SweepCommand implements Callable<Integer> {
             + " durations")
     private boolean quick;
 
-    @Option(names = "--cluster", paramLabel = "CONFIG.xml",
-            description = "join the Hazelcast cluster this Hazelcast XML configuration"
-                    + " describes and run the variants on its members")
-    private Path cluster;
-
-    @Option(names = "--join", paramLabel = "HOST:PORT,...",
-            description = "join the cluster of these members (TCP/IP, no multicast)")
-    private String join;
-
-    @Option(names = "--cluster-name", paramLabel = "NAME", defaultValue = "graspsim",
-            description = "with --join: the cluster's name (default: ${DEFAULT-VALUE})")
-    private String clusterName;
-
     @Option(names = "--wait", paramLabel = "S", defaultValue = "60",
             description = "with --cluster/--join: how long to wait for a worker member, s"
                     + " (default: ${DEFAULT-VALUE})")
     private double waitSeconds;
 
-    @Option(names = "--port", paramLabel = "PORT", defaultValue = "5701",
-            description = "with --join: this member's port (the next free one if taken;"
-                    + " default: ${DEFAULT-VALUE})")
-    private int port;
+    @picocli.CommandLine.Mixin
+    private ClusterOptions clusterOptions = new ClusterOptions();
 
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
     @Override
     public Integer call() throws InterruptedException {
-        if (cluster != null && join != null) {
-            throw new InputException("give --cluster or --join, not both");
-        }
+        boolean onCluster = clusterOptions.given();
         OutputPaths.checkFolder(out, "--out");
-        int n = workers != null ? workers : Runtime.getRuntime().availableProcessors();
-        if (n < 1) {
-            throw new InputException("--workers " + n + ": expected a whole number >= 1");
-        }
+        int n = ClusterOptions.workers(workers);
         SweepFile sweep = SweepReader.read(file);
         Path dir = out != null ? out : Path.of("experiments", "sweep-" + sweep.name());
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         Sweep.Summary s;
-        try (VariantExecutor executor = cluster != null || join != null
-                ? ClusterExecutor.join(ClusterSettings.of(cluster, join, clusterName, port), sweep,
+        try (VariantExecutor executor = onCluster
+                ? ClusterExecutor.join(clusterOptions.settings(), sweep,
                         waitSeconds, err)
                 : new LocalExecutor(n)) {
             s = Sweep.run(sweep, new Sweep.Options(dir, resume, quick), executor, err);

@@ -5,7 +5,6 @@ import java.nio.file.Path;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import org.graspsim.core.InputException;
-import org.graspsim.sweep.cluster.ClusterSettings;
 import org.graspsim.sweep.cluster.WorkerMember;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -20,18 +19,6 @@ import picocli.CommandLine.Spec;
                 + " below DIR are compared with the sweep's, and it is refused if one differs,"
                 + " as is a member with another graspsim build."})
 final class WorkerCommand implements Callable<Integer> {
-    @Option(names = "--cluster", paramLabel = "CONFIG.xml",
-            description = "the Hazelcast XML configuration of the cluster")
-    private Path cluster;
-
-    @Option(names = "--join", paramLabel = "HOST:PORT,...",
-            description = "members to join over TCP/IP (no multicast), e.g. 127.0.0.1:5701")
-    private String join;
-
-    @Option(names = "--cluster-name", paramLabel = "NAME", defaultValue = "graspsim",
-            description = "with --join: the cluster's name (default: ${DEFAULT-VALUE})")
-    private String clusterName;
-
     @Option(names = "--workers", paramLabel = "N",
             description = "variants run at once (default: the core count)")
     private Integer workers;
@@ -41,27 +28,20 @@ final class WorkerCommand implements Callable<Integer> {
                     + " the sweep's)")
     private Path root;
 
-    @Option(names = "--port", paramLabel = "PORT", defaultValue = "5701",
-            description = "with --join: this member's port (the next free one if taken;"
-                    + " default: ${DEFAULT-VALUE})")
-    private int port;
+    @picocli.CommandLine.Mixin
+    private ClusterOptions clusterOptions = new ClusterOptions();
 
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
     @Override
     public Integer call() throws InterruptedException {
-        if (cluster != null && join != null) {
-            throw new InputException("give --cluster or --join, not both");
-        }
-        int n = workers != null ? workers : Runtime.getRuntime().availableProcessors();
-        if (n < 1) {
-            throw new InputException("--workers " + n + ": expected a whole number >= 1");
-        }
+        clusterOptions.given(); // refuses --cluster together with --join
+        int n = ClusterOptions.workers(workers);
         if (root != null && !Files.isDirectory(root)) {
             throw new InputException("--root " + root + ": no such directory");
         }
-        WorkerMember.serve(ClusterSettings.of(cluster, join, clusterName, port), n,
+        WorkerMember.serve(clusterOptions.settings(), n,
                 Optional.ofNullable(root), spec.commandLine().getOut());
         return Main.OK;
     }
