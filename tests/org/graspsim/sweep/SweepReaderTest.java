@@ -80,6 +80,7 @@ class SweepReaderTest {
                 List.of(
                         "real_time_factor_free",
                         "real_time_factor_contact",
+                        "cpu_share",
                         "ffj3_max_error",
                         "slide_down_still",
                         "startup_jolt_still",

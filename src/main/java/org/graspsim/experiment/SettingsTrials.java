@@ -1,5 +1,7 @@
 package org.graspsim.experiment;
 
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -62,7 +64,8 @@ public final class SettingsTrials {
                             "held_still",
                             "slide_down_moving",
                             "held_moving");
-            case "speed" -> List.of("real_time_factor_free", "real_time_factor_contact");
+            case "speed" ->
+                    List.of("real_time_factor_free", "real_time_factor_contact", "cpu_share");
             default ->
                     throw new InputException(
                             "experiment '"
@@ -143,22 +146,37 @@ public final class SettingsTrials {
 
     private static Outcome speed(Path worlds, SimSettings s, boolean quick) {
         double seconds = quick ? 1.0 : 3.0;
-        double free = realTimeFactor(worlds.resolve("default.xml"), true, s, seconds);
+        Timing free = realTimeFactor(worlds.resolve("default.xml"), true, s, seconds);
         Path contactWorld = worlds.resolve(SpeedExperiment.CONTACT_WORLD);
-        double contact =
+        Timing contact =
                 Files.isRegularFile(contactWorld)
                         ? realTimeFactor(contactWorld, false, s, seconds)
-                        : Double.NaN;
+                        : new Timing(Double.NaN, Double.NaN);
+        double share =
+                Double.isNaN(contact.cpuShare())
+                        ? free.cpuShare()
+                        : Math.min(free.cpuShare(), contact.cpuShare());
         return new Outcome(
                 List.of(
-                        new Value("real_time_factor_free", free, "1"),
-                        new Value("real_time_factor_contact", contact, "1")),
-                contact >= SpeedExperiment.REQUIRED,
+                        new Value("real_time_factor_free", free.realTimeFactor(), "1"),
+                        new Value("real_time_factor_contact", contact.realTimeFactor(), "1"),
+                        new Value("cpu_share", share, "1")),
+                contact.realTimeFactor() >= SpeedExperiment.REQUIRED,
                 "real_time_factor_contact >= 0.7");
     }
 
+    /**
+     * A speed point's timing.
+     *
+     * @param realTimeFactor simulated time / wall time
+     * @param cpuShare the simulating thread's CPU time / wall time over the same interval: 1 when
+     *     the machine gave the simulation a core the whole time, less when other work took turns on
+     *     it (then the real-time factor says less about the simulator than about the load)
+     */
+    private record Timing(double realTimeFactor, double cpuShare) {}
+
     /** As {@code speed}: a warm-up at the thesis's settings, then the point's settings. */
-    private static double realTimeFactor(
+    private static Timing realTimeFactor(
             Path world, boolean moving, SimSettings s, double seconds) {
         SimulatedWorld w = SimSettings.THESIS.load(world);
         SimulatedRobot hand = SimulatedRobot.attach(w, "hand");
@@ -170,13 +188,16 @@ public final class SettingsTrials {
         }
         step(w, j3, WARM_UP_STEPS * w.simulator().timestep());
         s.apply(w);
+        ThreadMXBean threads = ManagementFactory.getThreadMXBean();
         double t0 = w.simulator().time();
+        long c0 = threads.getCurrentThreadCpuTime();
         long n0 = System.nanoTime();
         step(w, j3, seconds);
         double wall = (System.nanoTime() - n0) / 1e9;
+        double cpu = (threads.getCurrentThreadCpuTime() - c0) / 1e9;
         double simulated = w.simulator().time() - t0;
         hand.close();
-        return simulated / wall;
+        return new Timing(simulated / wall, c0 < 0 ? Double.NaN : cpu / wall);
     }
 
     private static void step(SimulatedWorld w, List<Joint> j3, double seconds) {
