@@ -25,15 +25,15 @@ import org.junit.jupiter.params.provider.EnumSource;
  * μs = 0.6 (atan μs = 30.96°) and μk = 0.4 (atan μk = 21.80°). Below atan μs the block stays put;
  * above it slides down with a = g (sin θ − μk cos θ).
  *
- * <p>Torsional, a flat square plate (the engines' cylinders rock on a plane even without friction,
- * see docs/world-format.md): an a × 1 × a plate (a = 8 cm, m = 100 g) spinning at ω0 about the
- * vertical on a level plane. The plate's own friction is 0 and the plane's 1, so the contact has no
- * Coulomb friction (μ = 0·1) and its torsional length is γ = γplate·μplane + γplane·μplate =
- * γplate. The torsional torque γ·N = γ·m·g brakes the spin, I·dω/dt = −γ·m·g with I = m·a²/6, so ω
- * falls linearly and the plate stops after t = ω0·I/(γ·m·g) = ω0·a²/(6·γ·g), whatever its mass and
- * however N is spread over the contact points. The same for a sphere of radius r spinning about the
- * vertical on its one contact point (friction 1 on both, as the point does not slide): I =
- * 2/5·m·r², t = 0.4·ω0·r²/(γ·g).
+ * <p>Torsional, a flat square plate and a disc (a flat cylinder, with its rim contacts {@link
+ * DiscRim}; see docs/world-format.md): an a × 1 × a plate (a = 8 cm, m = 100 g) spinning at ω0
+ * about the vertical on a level plane. The plate's own friction is 0 and the plane's 1, so the
+ * contact has no Coulomb friction (μ = 0·1) and its torsional length is γ = γplate·μplane +
+ * γplane·μplate = γplate. The torsional torque γ·N = γ·m·g brakes the spin, I·dω/dt = −γ·m·g with I
+ * = m·a²/6, so ω falls linearly and the plate stops after t = ω0·I/(γ·m·g) = ω0·a²/(6·γ·g),
+ * whatever its mass and however N is spread over the contact points. The same for a sphere of
+ * radius r spinning about the vertical on its one contact point (friction 1 on both, as the point
+ * does not slide): I = 2/5·m·r², t = 0.4·ω0·r²/(γ·g).
  */
 class ContactFrictionTest {
     private static final double G = 981; // cm/s²
@@ -175,6 +175,22 @@ class ContactFrictionTest {
                 engine);
     }
 
+    private static final double DISC_R = 4; // cm, the disc's radius
+    private static final double DISC_H = 1; // cm, its thickness
+
+    /** A flat cylinder (radius 4 cm, 1 cm thick, 100 g) lying on a cap: a {@link DiscRim} disc. */
+    private SimulatedWorld disc(String friction, PhysicsEngine engine) throws IOException {
+        return spinner(
+                "<geometry type=\"cylinder\"><radius>"
+                        + DISC_R
+                        + "</radius><length>"
+                        + DISC_H
+                        + "</length><mass>100</mass></geometry>",
+                1 + DISC_H / 2,
+                friction,
+                engine);
+    }
+
     private SimulatedWorld sphere(String friction, PhysicsEngine engine) throws IOException {
         return spinner(
                 "<geometry type=\"sphere\"><radius>"
@@ -226,6 +242,68 @@ class ContactFrictionTest {
                         + " s");
         Vec3 p = body(w, "disc").pose().position();
         assertTrue(Math.hypot(p.x(), p.z()) < 0.5, engine + ": it spun in place: " + p);
+    }
+
+    /**
+     * The issue's disc: a cylinder of radius R = 4 cm, 1 cm thick, 100 g, lying flat, its own
+     * friction 0 on a plane of 1 (so γ = γdisc and no Coulomb friction), spun at ω0 = 10 rad/s. The
+     * torsional torque is γ·N = γ·m·g (docs/world-format.md: γ·N of each point, summed), I =
+     * m·R²/2, so ω falls at γ·m·g/I = 2·γ·g/R² and the disc stops after t = ω0·R²/(2·γ·g) = 1.631
+     * s, whatever its mass.
+     */
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void aSpinningDiscStopsInTheTimeItsTorsionalFrictionPredicts(PhysicsEngine engine)
+            throws IOException {
+        double gamma = 0.05; // cm
+        double predicted = OMEGA0 * DISC_R * DISC_R / (2 * gamma * G); // 1.631 s
+        SimulatedWorld w = disc("<friction torsional=\"" + gamma + "\">0</friction>", engine);
+        double t = stopTime(w, predicted);
+        assertEquals(
+                predicted,
+                t,
+                0.05 * predicted,
+                engine
+                        + ": ω0·R²/(2·γ·g) = "
+                        + predicted
+                        + " s, the disc stopped after "
+                        + t
+                        + " s");
+        PhysicsBody d = body(w, "disc");
+        Vec3 p = d.pose().position();
+        assertTrue(Math.hypot(p.x(), p.z()) < 0.5, engine + ": it spun in place: " + p);
+        assertEquals(1 + DISC_H / 2, p.y(), 0.01, engine + ": it lies on the plane");
+    }
+
+    /**
+     * Without any friction the disc spins on, flat: the rim contacts ({@link DiscRim}) keep it from
+     * rocking (before them it wobbled at 1 to 5 rad/s about horizontal axes and lost 40 % of its
+     * spin in 2.5 s on JBullet). Single steps still jolt it by up to about 0.5 rad/s, so the test
+     * bounds the root mean square of that rate and the tilt of its axis.
+     */
+    @ParameterizedTest
+    @EnumSource(PhysicsEngine.class)
+    void withoutFrictionTheDiscSpinsOnFlat(PhysicsEngine engine) throws IOException {
+        SimulatedWorld w = disc("<friction>0</friction>", engine);
+        spin(w);
+        PhysicsBody d = body(w, "disc");
+        double squares = 0; // (rad/s)², rates about horizontal axes
+        double tilt = 0; // rad, the largest angle between the disc's axis and the vertical
+        int n = 0;
+        double dt = w.simulator().timestep();
+        for (double t = 0; t < 2.5; t += dt) {
+            w.simulator().singleStep();
+            Vec3 om = d.angularVelocity();
+            squares += om.x() * om.x() + om.z() * om.z();
+            n++;
+            Vec3 axis = d.pose().rotation().rotate(new Vec3(0, 1, 0));
+            tilt = Math.max(tilt, Math.acos(Math.min(1, axis.y())));
+        }
+        double rms = Math.sqrt(squares / n);
+        assertEquals(OMEGA0, d.angularVelocity().y(), 0.01 * OMEGA0, engine + ": ω after 2.5 s");
+        assertTrue(rms < 0.1, engine + ": it rocked at " + rms + " rad/s (root mean square)");
+        assertTrue(tilt < 0.02, engine + ": its axis tilted by up to " + tilt + " rad");
+        assertEquals(1 + DISC_H / 2, d.pose().position().y(), 0.01, engine + ": it lies flat");
     }
 
     @ParameterizedTest

@@ -30,6 +30,7 @@ import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.mesh.TriangleMesh;
 import org.graspsim.physics.BodyLayout;
+import org.graspsim.physics.DiscRim;
 import org.graspsim.physics.MeshGeometry;
 import org.graspsim.physics.PhysicsBody;
 import org.graspsim.physics.PhysicsBuilder;
@@ -368,13 +369,24 @@ public final class Bullet3Engine {
             CylinderCollisionShape cyl =
                     new CylinderCollisionShape(Jme.vector(half), PhysicsSpace.AXIS_Y);
             cyl.setMargin(margin(Math.min(c.radius(), c.length() / 2)));
-            return cyl;
+            return DiscRim.of(c).map(rim -> withRim(cyl, rim)).orElse(cyl);
         }
         if (s instanceof Shape.Capsule c) {
             return new CapsuleCollisionShape(
                     (float) c.radius(), (float) (c.length() - 2 * c.radius()), PhysicsSpace.AXIS_Y);
         }
         throw new IllegalArgumentException("not a primitive: " + s);
+    }
+
+    /** A disc: the cylinder and its rim spheres ({@link DiscRim}) in one compound. */
+    private static CollisionShape withRim(CylinderCollisionShape cyl, DiscRim rim) {
+        CompoundCollisionShape compound = new CompoundCollisionShape(1 + rim.centres().size());
+        compound.addChildShape(cyl);
+        for (Vec3 centre : rim.centres()) {
+            compound.addChildShape(
+                    new SphereCollisionShape((float) rim.sphereRadius()), Jme.vector(centre));
+        }
+        return compound;
     }
 
     private static float margin(double smallestHalfExtent) {

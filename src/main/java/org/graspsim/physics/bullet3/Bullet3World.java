@@ -54,6 +54,9 @@ final class Bullet3World extends PhysicsWorld {
     /** whether the space sets contact friction per point in Bullet's callback (issue 19) */
     private final boolean contactCallbacks;
 
+    /** torsional and rolling friction (issue 19), in worlds with contact callbacks */
+    private final TorsionalImpulse torsion = new TorsionalImpulse();
+
     private final List<Bullet3Body> bbodies;
     private final List<Bullet3Body> kinematic;
 
@@ -93,6 +96,9 @@ final class Bullet3World extends PhysicsWorld {
     protected void stepEngine(double dt) {
         // contact-processed callbacks only for ContactMaterialSpace (issue 19's friction)
         space.update((float) dt, 0, false, contactCallbacks, false);
+        if (contactCallbacks) {
+            torsion.apply(space); // torsional and rolling friction (issue 19), after the step
+        }
         lastStep = dt;
     }
 

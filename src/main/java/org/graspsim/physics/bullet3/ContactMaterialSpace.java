@@ -18,15 +18,8 @@ import org.graspsim.world.Material;
  *       relative velocity at the point is below {@value
  *       org.graspsim.physics.ContactFrictionRule#SLIP_SPEED} cm/s, μk·μk' otherwise (the rule of
  *       JBullet's {@code SlipFriction}).
- *   <li>Torsional and rolling friction through Bullet's own spinning and rolling friction rows. Two
- *       native details are corrected here. (1) Bullet makes those rows only when the point's
- *       combined rolling friction is above 0, so a pair with torsional but no rolling friction gets
- *       a rolling coefficient of {@link Float#MIN_NORMAL} (rows that can hold no torque). (2)
- *       Bullet limits a row's torque impulse to min(c·J, c), c the coefficient and J the point's
- *       normal impulse; the cap c is a unit error for impulses above 1 (g·cm/s, 100 g resting for 2
- *       ms is 196), so the coefficient is set to c = γ·max(J', 1) with J' the point's normal
- *       impulse of the last step: the limit is then γ·J' while J >= 1, and exactly γ·J when both
- *       are below 1. γ is {@link Material#combinedTorsional} or {@link Material#combinedRolling}.
+ *   <li>Torsional and rolling friction are not Bullet's rows but an explicit impulse after each
+ *       step ({@link TorsionalImpulse}, from {@link Bullet3World}), in the same worlds.
  * </ul>
  */
 final class ContactMaterialSpace extends PhysicsSpace {

@@ -36,13 +36,6 @@ final class ContactMaterials {
             ManifoldPoints.setCombinedFriction(
                     point, (float) ContactFrictionRule.coefficient(ma, mb, tangential2));
         }
-        if (ma.hasTorque() || mb.hasTorque()) {
-            float last = Math.max(ManifoldPoints.getAppliedImpulse(point), 1f);
-            float spin = (float) Material.combinedTorsional(ma, mb) * last;
-            float roll = (float) Material.combinedRolling(ma, mb) * last;
-            ManifoldPoints.setCombinedSpinningFriction(point, spin);
-            ManifoldPoints.setCombinedRollingFriction(point, roll > 0 ? roll : Float.MIN_NORMAL);
-        }
     }
 
     /** The velocity of a body's material point at a world position, cm/s. */

@@ -29,6 +29,7 @@ import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
 import org.graspsim.physics.BodyLayout;
+import org.graspsim.physics.DiscRim;
 import org.graspsim.physics.MeshGeometry;
 import org.graspsim.physics.PhysicsBuilder;
 import org.graspsim.physics.PhysicsWorld;
@@ -173,12 +174,24 @@ public final class JBulletEngine {
             Vec3 half = new Vec3(c.radius(), c.length() / 2, c.radius());
             CylinderShape cyl = new CylinderShape(Converter.toBullet(half));
             cyl.setMargin(margin(Math.min(c.radius(), c.length() / 2)));
-            return cyl;
+            return DiscRim.of(c).map(rim -> withRim(cyl, rim)).orElse(cyl);
         }
         if (s instanceof Shape.Capsule c) {
             return new CapsuleShape((float) c.radius(), (float) (c.length() - 2 * c.radius()));
         }
         throw new IllegalArgumentException("not a primitive: " + s);
+    }
+
+    /** A disc: the cylinder and its rim spheres ({@link DiscRim}) in one compound. */
+    private static CollisionShape withRim(CylinderShape cyl, DiscRim rim) {
+        CompoundShape compound = new CompoundShape();
+        compound.addChildShape(Converter.toBullet(Pose.IDENTITY), cyl);
+        for (Vec3 centre : rim.centres()) {
+            compound.addChildShape(
+                    Converter.toBullet(new Pose(centre, Quat.IDENTITY)),
+                    new SphereShape((float) rim.sphereRadius()));
+        }
+        return compound;
     }
 
     private static float margin(double smallestHalfExtent) {
