@@ -55,6 +55,7 @@ final class CheckCommand implements Callable<Integer> {
         double seconds = (System.nanoTime() - start) / 1e9;
         PrintWriter out = spec.commandLine().getOut();
         print(out, w, physics);
+        printMuscles(out, sw);
         out.printf(
                 Locale.ROOT,
                 "world %s is valid: %d bodies, %d joints, %d devices"
@@ -169,6 +170,36 @@ final class CheckCommand implements Callable<Integer> {
                     d.spec().type(),
                     String.join(", ", refs));
         }
+    }
+
+    /**
+     * Every muscle actuator's parameters as the running world uses them, defaults included, in the
+     * world file's units (issue 19; docs/world-format.md, "Pneumatic muscles").
+     */
+    static void printMuscles(PrintWriter out, SimulatedWorld sw) {
+        sw.devices()
+                .actuators()
+                .forEach(
+                        (name, a) -> {
+                            if (a instanceof org.graspsim.sim.devices.MuscleActuator m) {
+                                out.println("  " + name + ": " + muscleLine(m.settings()));
+                            }
+                        });
+    }
+
+    /** A muscle pair's parameters in the world file's element names and units. */
+    static String muscleLine(org.graspsim.sim.devices.MuscleActuator.MuscleSettings s) {
+        StringBuilder b = new StringBuilder("muscles");
+        for (var v : s.fileValues()) {
+            b.append(' ')
+                    .append(v.name())
+                    .append(' ')
+                    .append(String.format(Locale.ROOT, "%.4g", v.value()));
+            if (!v.unit().isEmpty()) {
+                b.append(' ').append(v.unit());
+            }
+        }
+        return b.toString();
     }
 
     private static void printJoints(PrintWriter out, PhysicsWorld physics) {

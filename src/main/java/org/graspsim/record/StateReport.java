@@ -120,6 +120,11 @@ public final class StateReport {
             for (ControllerBinding c : world.devices().controllers().values()) {
                 writeController(w, c);
             }
+            for (var a : world.devices().actuators().values()) {
+                if (a instanceof org.graspsim.sim.devices.MuscleActuator m) {
+                    writeMuscle(w, m);
+                }
+            }
             w.writeEndElement();
             w.writeCharacters("\n");
             w.writeEndDocument();
@@ -254,6 +259,24 @@ public final class StateReport {
         w.writeAttribute("enabled", Boolean.toString(c.controller().enabled()));
         w.writeAttribute("sensor", c.source().name());
         w.writeAttribute("actuator", c.target().name());
+        w.writeCharacters("\n");
+    }
+
+    /**
+     * A muscle actuator (issue 19): its parameters as attributes under the world file's element
+     * names and units, and both muscles' pressures now (gauge, mbar).
+     */
+    private static void writeMuscle(XMLStreamWriter w, org.graspsim.sim.devices.MuscleActuator m)
+            throws XMLStreamException {
+        w.writeCharacters("  ");
+        w.writeEmptyElement("actuator");
+        w.writeAttribute("name", m.name());
+        w.writeAttribute("type", "muscle");
+        for (var v : m.settings().fileValues()) {
+            w.writeAttribute(v.name(), num(v.value()));
+        }
+        w.writeAttribute("flexormbar", num(m.flexorPressureMbar()));
+        w.writeAttribute("extensormbar", num(m.extensorPressureMbar()));
         w.writeCharacters("\n");
     }
 

@@ -1,6 +1,7 @@
 package org.graspsim.sim.devices;
 
 import org.graspsim.control.muscle.AntagonisticPair;
+import org.graspsim.control.muscle.McKibbenMuscle;
 import org.graspsim.control.muscle.MuscleChamber;
 import org.graspsim.control.muscle.ValveFlow;
 import org.graspsim.core.Checks;
@@ -77,6 +78,35 @@ public final class MuscleActuator implements Actuator {
             double temperature,
             double damping,
             double friction) {
+        /**
+         * The parameters under the world file's element names, in its units (issue 19: what {@code
+         * check} lists and {@code --report} writes), defaults included, in the order of
+         * docs/world-format.md.
+         *
+         * @return name, value and unit of each
+         */
+        public java.util.List<FileValue> fileValues() {
+            McKibbenMuscle m = pair.muscle();
+            return java.util.List.of(
+                    new FileValue("radius", m.initialRadius() * 1000, "mm"),
+                    new FileValue("length", m.initialLength() * 1000, "mm"),
+                    new FileValue("braidangle", Math.toDegrees(m.braidAngle()), "deg"),
+                    new FileValue("endcorrection", m.endCorrection(), ""),
+                    new FileValue("pulley", pair.pulleyRadius() * 1000, "mm"),
+                    new FileValue("pretension", pair.pretension(), ""),
+                    new FileValue("neutral", Math.toDegrees(neutral), "deg"),
+                    new FileValue("supply", supply / BAR, "bar"),
+                    new FileValue("common", common / BAR, "bar"),
+                    new FileValue("orifice", valve.orificeDiameter() * 1000, "mm"),
+                    new FileValue("discharge", valve.dischargeCoefficient(), ""),
+                    new FileValue("criticalratio", valve.criticalRatio(), ""),
+                    new FileValue("deadvolume", deadVolume * 1e6, "cm³"),
+                    new FileValue("polytropic", polytropic, ""),
+                    new FileValue("valvegain", valveGain * BAR, "per bar"),
+                    new FileValue("damping", damping, "N·m·s/rad"),
+                    new FileValue("friction", friction, "N·m"));
+        }
+
         /** Validates the values that the records of the parts do not. */
         public MuscleSettings {
             Checks.positive(supply, "supply pressure (Pa)");
@@ -96,6 +126,15 @@ public final class MuscleActuator implements Actuator {
             Checks.finite(neutral, "neutral angle (rad)");
         }
     }
+
+    /**
+     * One muscle parameter as the world file gives it.
+     *
+     * @param name the element's name
+     * @param value in the file's unit
+     * @param unit that unit ("" for a pure number)
+     */
+    public record FileValue(String name, double value, String unit) {}
 
     MuscleActuator(String name, PhysicsJoint joint, MuscleSettings settings) {
         this.name = name;
