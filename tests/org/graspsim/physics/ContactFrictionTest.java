@@ -390,4 +390,26 @@ class ContactFrictionTest {
         w.simulator().step(0.5);
         assertEquals(first, body(w, "disc").angularVelocity(), "ω, bit for bit");
     }
+
+    /**
+     * A disc's rim contacts are child manifolds of a compound shape; a JBullet snapshot restores
+     * them (by body pair and manifold ordinal) and the spinning disc continues bit for bit.
+     */
+    @Test
+    void aSnapshotOfASpinningRealDiscContinuesBitIdenticallyOnJBullet() throws IOException {
+        SimulatedWorld w =
+                disc(
+                        "<friction torsional=\"0.05\" rolling=\"0.01\">0.3</friction>",
+                        PhysicsEngine.JBULLET);
+        spin(w);
+        w.simulator().step(0.3);
+        WorldState s = WorldState.capture(w, "w");
+        w.simulator().step(0.5);
+        Vec3 first = body(w, "disc").angularVelocity();
+        Vec3 where = body(w, "disc").pose().position();
+        s.restore(w, dir.resolve("disc-snapshot"));
+        w.simulator().step(0.5);
+        assertEquals(first, body(w, "disc").angularVelocity(), "ω, bit for bit");
+        assertEquals(where, body(w, "disc").pose().position(), "position, bit for bit");
+    }
 }
