@@ -57,13 +57,54 @@ final class Bullet3Body extends PhysicsBody {
         this.rigidBody = rigidBody;
     }
 
+    /**
+     * Places a kinematic body. When the pose's floats are those Bullet already holds (an arm
+     * standing still) nothing is sent: Bullet would be given the same floats. A kinematic body's
+     * transform changes only here and by a restore (Bullet's step does not integrate it), so its
+     * floats stay cached across steps ({@link #stepped}) and the read for the move's velocity costs
+     * no JNI call either. The velocity is computed exactly as before: from the floats Bullet held
+     * to the pose given.
+     */
     @Override
     protected void moveKinematic(Pose pose) {
         movedFrom = pose();
         movedTo = pose;
-        rigidBody.setPhysicsLocation(Jme.vector(pose.position()));
-        rigidBody.setPhysicsRotation(Jme.matrix(pose.rotation()));
+        Vector3f location = Jme.vector(pose.position());
+        Matrix3f rotation = Jme.matrix(pose.rotation());
+        if (holds(location, rotation)) {
+            return;
+        }
+        rigidBody.setPhysicsLocation(location);
+        rigidBody.setPhysicsRotation(rotation);
         stale();
+    }
+
+    /** Whether the cached transform is exactly these floats. */
+    private boolean holds(Vector3f location, Matrix3f rotation) {
+        float[] t = transform();
+        if (Float.compare(t[0], location.x) != 0
+                || Float.compare(t[1], location.y) != 0
+                || Float.compare(t[2], location.z) != 0) {
+            return false;
+        }
+        for (int r = 0; r < 3; r++) {
+            for (int c = 0; c < 3; c++) {
+                if (Float.compare(t[3 + r * 3 + c], rotation.get(r, c)) != 0) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    /**
+     * After a step: a dynamic body's cached pose and velocities are forgotten; a kinematic or
+     * static body keeps its transform (Bullet's step does not move it).
+     */
+    void stepped() {
+        if (isDynamic()) {
+            stale();
+        }
     }
 
     /** Forgets the cached pose and velocities (after a step, a move or a restore). */

@@ -57,16 +57,39 @@ final class Bullet3World extends PhysicsWorld {
     private final List<Bullet3Body> bbodies;
     private final List<Bullet3Body> kinematic;
 
-    /** our bodies by their collision objects' native ids (contact manifolds name those) */
-    private final Map<Long, Bullet3Body> byNativeId = new HashMap<>();
+    /**
+     * Our bodies' collision objects' native ids, sorted (contact manifolds name those), and the
+     * bodies in the same order: a binary search per lookup, where a HashMap of Long keys put the
+     * native addresses (equal low bits) into one tree bin and cost a tree search and boxing.
+     */
+    private final long[] nativeIds;
+
+    private final Bullet3Body[] byNativeId;
 
     private final Vector3f scratch = new Vector3f();
+
+    /** scratch vectors of the contact reads */
+    private final Vector3f pointA = new Vector3f();
+
+    private final Vector3f pointB = new Vector3f();
+    private final Vector3f pointNormal = new Vector3f();
 
     /** the last step's length, s */
     private double lastStep = 1;
 
     /** the last step's contacts once read, null before */
     private List<Contact> contactsCache;
+
+    /**
+     * The last step's manifolds with points, once listed (null before): native id, our body A and
+     * B, point count; every field is a primitive-returning JNI call, unlike a point's vectors.
+     */
+    private long[] manifoldIds;
+
+    private Bullet3Body[] manifoldA;
+    private Bullet3Body[] manifoldB;
+    private int[] manifoldPoints;
+    private int manifoldCount = -1;
 
     /** the soft bodies (issue 19), in creation order */
     private final List<Bullet3SoftBody> softBodies;
@@ -84,9 +107,10 @@ final class Bullet3World extends PhysicsWorld {
         this.softBodies = List.copyOf(softBodies.values());
         this.bbodies = List.copyOf(bodies.values());
         this.kinematic = bbodies.stream().filter(Bullet3Body::isKinematic).toList();
-        for (Bullet3Body b : bbodies) {
-            byNativeId.put(b.rigidBody().nativeId(), b);
-        }
+        List<Bullet3Body> sorted = new ArrayList<>(bbodies);
+        sorted.sort(java.util.Comparator.comparingLong(b -> b.rigidBody().nativeId()));
+        this.nativeIds = sorted.stream().mapToLong(b -> b.rigidBody().nativeId()).toArray();
+        this.byNativeId = sorted.toArray(new Bullet3Body[0]);
     }
 
     @Override
@@ -99,9 +123,10 @@ final class Bullet3World extends PhysicsWorld {
     @Override
     protected void afterStep() {
         contactsCache = null;
+        manifoldCount = -1;
         for (Bullet3Body b : bbodies) {
             b.forcesCleared();
-            b.stale();
+            b.stepped();
         }
         for (Bullet3Body b : kinematic) {
             b.kinematicStepDone(lastStep);
@@ -130,11 +155,56 @@ final class Bullet3World extends PhysicsWorld {
     }
 
     private List<Contact> readContacts() {
+        listManifolds();
         List<Contact> out = new ArrayList<>();
-        Vector3f a = new Vector3f();
-        Vector3f b = new Vector3f();
-        Vector3f n = new Vector3f();
-        for (long m : space.listManifoldIds()) {
+        for (int i = 0; i < manifoldCount; i++) {
+            readPoints(i, out);
+        }
+        return out;
+    }
+
+    /**
+     * Only this body's manifolds become records (the tactile sensors ask after every step): the
+     * manifold list names both bodies through primitive JNI calls, and only the points of this
+     * body's manifolds are read (three vectors each, every one a JNI call with a call back into
+     * Java). Same points in the same order as {@link #contacts()}.
+     */
+    @Override
+    public List<Contact> contactsOf(String body) {
+        if (contactsCache != null) {
+            return super.contactsOf(body);
+        }
+        if (!(bodies().get(body) instanceof Bullet3Body target)) {
+            return List.of();
+        }
+        listManifolds();
+        List<Contact> out = null;
+        for (int i = 0; i < manifoldCount; i++) {
+            if (manifoldA[i] == target || manifoldB[i] == target) {
+                if (out == null) {
+                    out = new ArrayList<>();
+                }
+                readPoints(i, out);
+            }
+        }
+        return out == null ? List.of() : out;
+    }
+
+    /** Lists the last step's manifolds that have points between two of our bodies, once. */
+    private void listManifolds() {
+        if (manifoldCount >= 0) {
+            return;
+        }
+        long[] ids = space.listManifoldIds();
+        if (manifoldIds == null || manifoldIds.length < ids.length) {
+            int n = Math.max(ids.length, 16);
+            manifoldIds = new long[n];
+            manifoldA = new Bullet3Body[n];
+            manifoldB = new Bullet3Body[n];
+            manifoldPoints = new int[n];
+        }
+        int k = 0;
+        for (long m : ids) {
             int count = PersistentManifolds.countPoints(m);
             if (count == 0) {
                 continue;
@@ -144,23 +214,38 @@ final class Bullet3World extends PhysicsWorld {
             if (ba == null || bb == null) {
                 continue;
             }
-            for (int k = 0; k < count; k++) {
-                long p = PersistentManifolds.getPointId(m, k);
-                ManifoldPoints.getPositionWorldOnA(p, a);
-                ManifoldPoints.getPositionWorldOnB(p, b);
-                ManifoldPoints.getNormalWorldOnB(p, n);
-                out.add(
-                        new Contact(
-                                ba.name(),
-                                bb.name(),
-                                Jme.vec3(a),
-                                Jme.vec3(b),
-                                Jme.vec3(n),
-                                ManifoldPoints.getDistance1(p),
-                                ManifoldPoints.getAppliedImpulse(p)));
-            }
+            manifoldIds[k] = m;
+            manifoldA[k] = ba;
+            manifoldB[k] = bb;
+            manifoldPoints[k] = count;
+            k++;
         }
-        return out;
+        manifoldCount = k;
+    }
+
+    /** Reads manifold i's points into out. */
+    private void readPoints(int i, List<Contact> out) {
+        long m = manifoldIds[i];
+        Bullet3Body ba = manifoldA[i];
+        Bullet3Body bb = manifoldB[i];
+        Vector3f a = pointA;
+        Vector3f b = pointB;
+        Vector3f n = pointNormal;
+        for (int k = 0; k < manifoldPoints[i]; k++) {
+            long p = PersistentManifolds.getPointId(m, k);
+            ManifoldPoints.getPositionWorldOnA(p, a);
+            ManifoldPoints.getPositionWorldOnB(p, b);
+            ManifoldPoints.getNormalWorldOnB(p, n);
+            out.add(
+                    new Contact(
+                            ba.name(),
+                            bb.name(),
+                            Jme.vec3(a),
+                            Jme.vec3(b),
+                            Jme.vec3(n),
+                            ManifoldPoints.getDistance1(p),
+                            ManifoldPoints.getAppliedImpulse(p)));
+        }
     }
 
     @Override
@@ -204,7 +289,8 @@ final class Bullet3World extends PhysicsWorld {
     }
 
     private Bullet3Body owner(long collisionObjectId) {
-        return byNativeId.get(collisionObjectId);
+        int i = java.util.Arrays.binarySearch(nativeIds, collisionObjectId);
+        return i >= 0 ? byNativeId[i] : null;
     }
 
     // ---- picking -----------------------------------------------------------------------------
@@ -401,6 +487,7 @@ final class Bullet3World extends PhysicsWorld {
             b.stale();
         }
         contactsCache = null;
+        manifoldCount = -1;
         if (!state.manifolds().isEmpty()) {
             lost.add(
                     state.manifolds().size()
