@@ -96,7 +96,8 @@ public record SceneSnapshot(
                             b.pose(),
                             b.prototypePose(),
                             b.isStatic(),
-                            !b.isStatic() && !b.isKinematic()));
+                            !b.isStatic() && !b.isKinematic(),
+                            b.deformedMesh()));
         }
         double dt = sim.timestep();
         List<ContactPoint> contacts = new ArrayList<>();

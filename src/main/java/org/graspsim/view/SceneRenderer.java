@@ -46,6 +46,7 @@ import static org.lwjgl.opengl.GL11.glMaterialfv;
 import static org.lwjgl.opengl.GL11.glMatrixMode;
 import static org.lwjgl.opengl.GL11.glMultMatrixf;
 import static org.lwjgl.opengl.GL11.glNewList;
+import static org.lwjgl.opengl.GL11.glNormal3d;
 import static org.lwjgl.opengl.GL11.glNormal3f;
 import static org.lwjgl.opengl.GL11.glPolygonMode;
 import static org.lwjgl.opengl.GL11.glPopMatrix;
@@ -62,6 +63,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import org.graspsim.core.math.Vec3;
+import org.graspsim.mesh.TriangleMesh;
 import org.graspsim.sim.ContactPoint;
 import org.graspsim.sim.SceneBody;
 import org.graspsim.sim.SceneSnapshot;
@@ -256,6 +258,10 @@ final class SceneRenderer implements AutoCloseable {
         }
         Colour c = palette.of(p.name());
         glColor3d(c.r(), c.g(), c.b());
+        if (b.deformed().isPresent()) {
+            drawMembrane(b.deformed().get());
+            return;
+        }
         glPushMatrix();
         glMultMatrixf(Mat4.of(b.prototypePose()));
         for (GeometrySpec g : p.drawn()) {
@@ -265,6 +271,44 @@ final class SceneRenderer implements AutoCloseable {
             glPopMatrix();
         }
         glPopMatrix();
+    }
+
+    /**
+     * A soft body as it is now (issue 19): its membrane's triangles on the snapshot's node
+     * positions (world frame, cm), each vertex with the area-weighted mean of its triangles'
+     * normals so the deformed surface shades smoothly. Drawn immediately (the shape changes every
+     * frame, so no display list).
+     */
+    private static void drawMembrane(TriangleMesh m) {
+        double[] x = m.coordinates();
+        int[] t = m.triangleIndices();
+        double[] n = new double[x.length];
+        for (int i = 0; i < t.length; i += 3) {
+            int a = 3 * t[i];
+            int b = 3 * t[i + 1];
+            int c = 3 * t[i + 2];
+            double ux = x[b] - x[a];
+            double uy = x[b + 1] - x[a + 1];
+            double uz = x[b + 2] - x[a + 2];
+            double vx = x[c] - x[a];
+            double vy = x[c + 1] - x[a + 1];
+            double vz = x[c + 2] - x[a + 2];
+            double nx = uy * vz - uz * vy; // twice the area times the unit normal
+            double ny = uz * vx - ux * vz;
+            double nz = ux * vy - uy * vx;
+            for (int k : new int[] {a, b, c}) {
+                n[k] += nx;
+                n[k + 1] += ny;
+                n[k + 2] += nz;
+            }
+        }
+        glBegin(GL_TRIANGLES);
+        for (int corner : t) {
+            int k = 3 * corner;
+            glNormal3d(n[k], n[k + 1], n[k + 2]); // GL_NORMALIZE is on
+            glVertex3d(x[k], x[k + 1], x[k + 2]);
+        }
+        glEnd();
     }
 
     private void drawContacts(List<ContactPoint> contacts, boolean forces) {
