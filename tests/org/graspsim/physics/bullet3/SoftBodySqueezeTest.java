@@ -26,14 +26,16 @@ import org.junit.jupiter.api.io.TempDir;
  * the last 4 of 8 s, gives the flattening δ per side against the unloaded ball's.
  *
  * <p>What is asserted: unloaded, the ball keeps its volume V0 within 1 %; it flattens under F1 =
- * 0.06 N (δ1 about 0.26 cm) and more under F2 = 2·F1, sub-linearly (δ2/δ1 between 1.4 and 2;
- * measured 1.7); the enclosed gas is compressed, by less than 7 % at F2 (measured 4.5 %).
+ * 0.06 N (δ1 about 0.28 cm) and more under F2 = 2·F1, sub-linearly (δ2/δ1 between 1.4 and 2;
+ * measured 1.76); the enclosed gas is compressed, by less than 7 % at F2 (measured 5.2 %).
  *
  * <p>What is NOT met (printed, not asserted): the issue's "deforms by the amount its stiffness
- * predicts within 10 %". The gas-law prediction (F = c·p·π(2Rδ − δ²), p = kPR/V, c calibrated at
- * F1) gives δ2 = 0.54 cm against 0.45 measured (18 % off): with link stiffness 1 the membrane's
- * links carry part of the load, which the gas model leaves out; with stiffness 0.1 the ball
- * inflates by 46 % before any load and the cap geometry no longer describes it.
+ * predicts within 10 %". The gas-law prediction (F = c·p·π(2Rδ − δ²), p = p0·V0/V, c calibrated at
+ * F1) gives δ2 = 0.56 cm against 0.49 measured (15 % off, with the exact gas forces of {@link
+ * Bullet3SoftBody#applyGas}; 18 % with Bullet's kPR). The contact law F = p·A holds for any
+ * membrane, but the patch A(δ) depends on how the links stretch, and Bullet's link stiffness is no
+ * material modulus (docs/world-format.md: the ball inflates by 0.6, 10 and 41 % at stiffness 1 with
+ * 162, 642 and 2562 nodes, and F/(p·π(2Rδ − δ²)) ranges over 0.43 to 1.36).
  */
 class SoftBodySqueezeTest {
     private static final double R = 3; // cm

@@ -10,17 +10,25 @@ import org.graspsim.core.Bounds;
  * <p>The mapping to Bullet's soft-body parameters (done in the Bullet 3 engine):
  *
  * <ul>
- *   <li>{@code pressure} p0 in kPa is the gas pressure at the rest volume V0. Bullet pushes every
- *       node outwards with kPR/V times its area (an ideal gas at constant temperature, p·V =
- *       const), so kPR = p0·V0 with p0 in g/(cm·s²) (1 kPa = 10⁴ g/(cm·s²)) and V0 in cm³ the
- *       membrane's volume as built. A flat finger pressed into the membrane by a depth δ then
- *       carries F ≈ p·π(2Rδ − δ²) (the gas pressure times the flattened cap's area, membrane
- *       tension being parallel to the finger at the edge of contact): the stiffness is 2π·R·p0 for
- *       small δ (docs/world-format.md gives the measured agreement).
- *   <li>{@code stiffness} is Bullet's link stiffness kLST, 0..1 (1: links keep their rest length as
- *       far as the solver's iterations allow; lower values let the membrane stretch).
- *   <li>{@code damping} is Bullet's velocity damping kDP, 0..1 (fraction of the nodes' velocity
- *       relative to the body's mean taken away per step).
+ *   <li>{@code pressure} p0 in kPa is the gas pressure at the rest volume V0: an ideal gas at
+ *       constant temperature, p = p0·V0/V, with p0 in g/(cm·s²) (1 kPa = 10⁴ g/(cm·s²)) and V0 in
+ *       cm³ the membrane's volume as built. The engine applies it to node i as p·∂V/∂x_i (the exact
+ *       gradient of the enclosed volume, whose forces sum to zero), not through Bullet's kPR
+ *       (p·rest area along the node normal, which does not sum to zero once deformed). A flat
+ *       finger on the membrane carries F = p·A (A the flat contact patch; the membrane meets the
+ *       finger tangentially, so its tension adds nothing normal to it). How A grows with the
+ *       flattening δ depends on how the links stretch, which Bullet's position-based links do not
+ *       state (see {@code stiffness}): the truncated-sphere estimate A = π(2Rδ − δ²) is not a
+ *       prediction within 10 % (docs/world-format.md gives the measurements).
+ *   <li>{@code stiffness} is Bullet's link stiffness kLST, 0..1: per position iteration a link
+ *       removes the fraction kLST of its stretch (Gauss-Seidel over the links). It is not a
+ *       material modulus: a lone link between nodes of mass m pulled apart by f settles at a
+ *       stretch e = 2f·dt²/m·r/(1 − r), r = (1 − kLST)^iterations, so its spring constant depends
+ *       on the node mass, the step and the iterations, and in a mesh also on the resolution (at
+ *       kLST 1 a 3 cm, 0.1 kPa ball inflates by 0.6 %, 10 % and 41 % with 162, 642 and 2562 nodes).
+ *   <li>{@code damping} is Bullet's velocity damping kDP, 0..1: the fraction of every node's
+ *       velocity taken away per step (Bullet sets v = (x − x_before)/dt·(1 − kDP): absolute, not
+ *       relative to the body's mean, so it also slows the body's free motion).
  *   <li>{@code volume} is Bullet's volume conservation coefficient kVC, 0..1 (0: off).
  *   <li>{@code iterations} is Bullet's position iterations per step for the links.
  *   <li>{@code subdivisions}: a sphere is an icosahedron subdivided this often (20·4ⁿ triangles), a

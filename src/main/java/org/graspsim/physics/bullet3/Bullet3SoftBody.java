@@ -21,11 +21,12 @@ import org.graspsim.world.SoftBodySpec;
 /**
  * A soft body on Bullet 3 (issue 19): one {@link PhysicsSoftBody} whose nodes are the vertices of
  * the rest membrane ({@link SoftBodyMesh}) placed at the body's start pose, its links the
- * membrane's edges, its faces the triangles. The parameters map as {@link SoftBodySpec} says: kPR =
- * p0·V0 (p0 in g/(cm·s²), V0 Bullet's volume of the membrane as built, cm³), kLST, kDP, kVC,
- * position iterations; the mass (g) is spread evenly over the nodes; its contact friction with
- * rigid bodies is Bullet's kDF = the material's friction coefficient capped at 1 (Bullet's range),
- * combined by Bullet as kDF·μ of the rigid body.
+ * membrane's edges, its faces the triangles. The parameters map as {@link SoftBodySpec} says: the
+ * gas p·V = p0·V0 (p0 in g/(cm·s²), V0 Bullet's volume of the membrane as built, cm³) is applied by
+ * graspsim before every step ({@link #applyGas}: the exact gradient of the enclosed volume, not
+ * Bullet's kPR), kLST, kDP, kVC, position iterations; the mass (g) is spread evenly over the nodes;
+ * its contact friction with rigid bodies is Bullet's kDF = the material's friction coefficient
+ * capped at 1 (Bullet's range), combined by Bullet as kDF·μ of the rigid body.
  *
  * <p>Its {@link #pose()} is the nodes' centre of mass with the start orientation (a membrane has no
  * orientation of its own); its linear velocity is the mean node velocity, its angular velocity the
@@ -38,6 +39,10 @@ final class Bullet3SoftBody extends PhysicsBody {
     private final Pose start;
     private final float restVolume;
     private final int nodes;
+
+    /** p0·V0 of the gas, g·cm²/s² (p = gasConstant / V) */
+    private final double gasConstant;
+
     private final FloatBuffer locations;
     private final FloatBuffer velocities;
     private boolean stale = true;
@@ -83,7 +88,9 @@ final class Bullet3SoftBody extends PhysicsBody {
         }
         soft.getSoftMaterial().setLinearStiffness((float) spec.stiffness());
         SoftBodyConfig c = soft.getSoftConfig();
-        c.set(Sbcp.Pressure, (float) (spec.pressure() * SoftBodySpec.KPA * restVolume));
+        // the gas is graspsim's (applyGas), not Bullet's kPR: see the class comment
+        c.set(Sbcp.Pressure, 0f);
+        gasConstant = spec.pressure() * SoftBodySpec.KPA * restVolume;
         c.set(Sbcp.Damping, (float) spec.damping());
         c.set(Sbcp.VolumeConservation, (float) spec.volume());
         c.set(Sbcp.DynamicFriction, (float) Math.min(1, layout.material().friction()));
@@ -99,6 +106,62 @@ final class Bullet3SoftBody extends PhysicsBody {
         return java.nio.ByteBuffer.allocateDirect(4 * floats)
                 .order(java.nio.ByteOrder.nativeOrder())
                 .asFloatBuffer();
+    }
+
+    /**
+     * Applies the gas's forces for the coming step: f_i = p·∂V/∂x_i with p = p0·V0/V (an ideal gas
+     * at constant temperature), V = (1/6)·Σ x_a·(x_b × x_c) over the membrane's triangles, so
+     * ∂V/∂x_a = (1/6)·Σ x_b × x_c over the triangles (a, b, c) at node a. These are the forces of
+     * the gas's potential −p0·V0·ln V: they do the work p·dV, and they sum to zero exactly (V does
+     * not change under a translation), so a soft body on its own does not drift.
+     *
+     * <p>Bullet's own pressure (kPR, left at 0 here) pushes node i with p·A_i along its normal, A_i
+     * the node's share of the rest area; those forces do not sum to zero once the membrane is
+     * deformed, which made a resting ball creep over a table at about 1.5 cm/s.
+     */
+    void applyGas() {
+        if (gasConstant == 0) {
+            return;
+        }
+        float[] x = nodeLocations();
+        double[] g = new double[3 * nodes];
+        double six = 0; // 6·V
+        for (int t = 0; t < rest.triangleCount(); t++) {
+            int a = 3 * rest.corner(t, 0);
+            int b = 3 * rest.corner(t, 1);
+            int c = 3 * rest.corner(t, 2);
+            six += dotCross(x, a, b, c);
+            cross(x, b, c, g, a);
+            cross(x, c, a, g, b);
+            cross(x, a, b, g, c);
+        }
+        if (!(six > 0)) {
+            return; // turned inside out: no gas force rather than a wrong one
+        }
+        double p = gasConstant / (six / 6);
+        Vector3f f = new Vector3f();
+        for (int i = 0; i < nodes; i++) {
+            f.set(
+                    (float) (p * g[3 * i] / 6),
+                    (float) (p * g[3 * i + 1] / 6),
+                    (float) (p * g[3 * i + 2] / 6));
+            soft.applyForce(f, i);
+        }
+    }
+
+    /** x_a·(x_b × x_c). */
+    private static double dotCross(float[] x, int a, int b, int c) {
+        double cx = (double) x[b + 1] * x[c + 2] - (double) x[b + 2] * x[c + 1];
+        double cy = (double) x[b + 2] * x[c] - (double) x[b] * x[c + 2];
+        double cz = (double) x[b] * x[c + 1] - (double) x[b + 1] * x[c];
+        return x[a] * cx + x[a + 1] * cy + x[a + 2] * cz;
+    }
+
+    /** g[at..] += x_b × x_c. */
+    private static void cross(float[] x, int b, int c, double[] g, int at) {
+        g[at] += (double) x[b + 1] * x[c + 2] - (double) x[b + 2] * x[c + 1];
+        g[at + 1] += (double) x[b + 2] * x[c] - (double) x[b] * x[c + 2];
+        g[at + 2] += (double) x[b] * x[c + 1] - (double) x[b + 1] * x[c];
     }
 
     PhysicsSoftBody softBody() {

@@ -91,6 +91,9 @@ final class Bullet3World extends PhysicsWorld {
 
     @Override
     protected void stepEngine(double dt) {
+        for (Bullet3SoftBody b : softBodies) {
+            b.applyGas();
+        }
         // contact-processed callbacks only for ContactMaterialSpace (issue 19's friction)
         space.update((float) dt, 0, false, contactCallbacks, false);
         lastStep = dt;
