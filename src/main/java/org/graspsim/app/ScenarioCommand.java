@@ -21,7 +21,7 @@ import picocli.CommandLine.Spec;
         description = {
             "Runs one scenario file (docs/scenario-format.md): its phases drive the"
                     + " joint targets of the robots in its world through the Robot interface, then"
-                    + " its criteria (lifted, held, turned, restsOn, passedThrough) are measured."
+                    + " its criteria (lifted, held, turned, squared, restsOn, passedThrough) are measured."
                     + " Writes into DIR the timeline CSV, plots, report.md and results.csv.",
             "On --robot mock the same targets drive a mock robot with the world's joints; the"
                     + " criteria are then not evaluated and the run passes when every scripted"

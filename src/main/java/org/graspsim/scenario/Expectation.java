@@ -10,7 +10,7 @@ import org.graspsim.core.SourceLocation;
  * fresh {@link Evaluation}, which sees every step and gives the result at the end.
  */
 public sealed interface Expectation
-        permits Lifted, Held, Turned, RestsOn, PassedThrough, ForceClosure, Epsilon {
+        permits Lifted, Held, Turned, Squared, RestsOn, PassedThrough, ForceClosure, Epsilon {
     /**
      * Where it is written.
      *

@@ -41,6 +41,7 @@ public final class ScenarioReader {
                     Map.entry("held", Set.of("body", "by", "since", "maxMove", "until")),
                     Map.entry("turned", Set.of("body", "relativeTo", "since", "min", "until")),
                     Map.entry("restsOn", Set.of("body", "on", "maxSpeed")),
+                    Map.entry("squared", Set.of("body", "to", "max", "until", "crossing")),
                     Map.entry(
                             "passedThrough",
                             Set.of("body", "plate", "axis", "halfWidth", "beyond")),
@@ -53,6 +54,7 @@ public final class ScenarioReader {
                     "held",
                     "turned",
                     "restsOn",
+                    "squared",
                     "passedThrough",
                     "forceClosure",
                     "epsilon");
@@ -397,6 +399,41 @@ public final class ScenarioReader {
                                         since.get(),
                                         min.get(),
                                         until.get(),
+                                        w))
+                        : Optional.empty();
+            }
+            case "squared" -> {
+                var body = required(e, "body");
+                var to = required(e, "to");
+                var max =
+                        required(e, "max")
+                                .flatMap(v -> number(e, "max", v))
+                                .filter(v -> nonNegative(e, "max", v, "deg"));
+                var until = until(e, Marks.START);
+                Optional<Optional<Integer>> crossing = Optional.of(Optional.empty());
+                if (e.attribute("crossing").isPresent()) {
+                    Optional<Integer> a = e.attribute("crossing").flatMap(v -> axis(e, v));
+                    crossing = a.isPresent() ? Optional.of(a) : Optional.empty();
+                }
+                if (e.attribute("crossing").isPresent() && e.attribute("until").isPresent()) {
+                    problem(
+                            e.where(),
+                            "<squared> has both until= and crossing=; expected one of them (a"
+                                    + " mark, or the axis of the plane it crosses)");
+                    return Optional.empty();
+                }
+                return body.isPresent()
+                                && to.isPresent()
+                                && max.isPresent()
+                                && until.isPresent()
+                                && crossing.isPresent()
+                        ? Optional.of(
+                                new Squared(
+                                        body.get(),
+                                        to.get(),
+                                        max.get(),
+                                        until.get(),
+                                        crossing.get(),
                                         w))
                         : Optional.empty();
             }
