@@ -196,6 +196,12 @@ public final class Bullet3Engine {
                 }
                 space.addJoint(j.constraint());
             }
+            if (j.motorConstraint() != null) {
+                j.motorConstraint()
+                        .setCollisionBetweenLinkedBodies(
+                                !world.collisionFilter().excludes(j.plan()));
+                space.addJoint(j.motorConstraint());
+            }
         }
         Bullet3World w = new Bullet3World(space, callbacks, all, bodies, softBodies, joints);
         w.setIterations(world.config().iterations());
@@ -401,15 +407,52 @@ public final class Bullet3Engine {
             }
         }
         double offset = 0;
+        New6Dof motor = null;
         if (c instanceof HingeJoint h) {
             offset = h.getHingeAngle() + startAngle(parent, child, frames[0], frames[1]);
             Limit l = plan.limit().orElse(null);
             if (l != null) {
                 setHingeLimit(h, offset, Math.toRadians(l.lower()), Math.toRadians(l.upper()));
             }
+            if (!child.isKinematic()) {
+                motor =
+                        motorConstraint(
+                                parent.rigidBody(), child.rigidBody(), frames[0], frames[1]);
+            }
         }
         return new Bullet3Joint(
-                plan, parent, child, frames[0], frames[1], c, child.isKinematic(), offset);
+                plan, parent, child, frames[0], frames[1], c, motor, child.isKinematic(), offset);
+    }
+
+    /**
+     * A hinge's motor as a constraint of its own: a {@link New6Dof} on the joint frames with every
+     * DOF free and the rotation motor about z (DOF 5), one solver row while the motor is on, none
+     * while it is off.
+     *
+     * <p>Why not btHingeConstraint's own motor: Bullet 3 solves a hinge's motor and limit in one
+     * row, and while the limit is active the row's impulse bounds are the limit's (one-sided), not
+     * the motor's. A hinge resting on a limit and pulled away from it by a load then has no motor
+     * for that step: the load accelerates it freely. Measured with the hand's MF J1 (limits 0 ..
+     * J2's angle, J1 at 0) and 0.1 N·m, below J1's 0.25 N·m motor: J1 jumped 13.6° in one 2 ms step
+     * (0.4 N·m: 97°, the divergence guard stopped the run); JBullet's hinge, with separate limit
+     * and motor impulses, moves it 0.009°. btGeneric6DofSpring2Constraint gives motor and limit
+     * separate rows, as JBullet does.
+     */
+    private static New6Dof motorConstraint(
+            PhysicsRigidBody a, PhysicsRigidBody b, Pose inA, Pose inB) {
+        New6Dof d =
+                new New6Dof(
+                        a,
+                        b,
+                        Jme.vector(inA.position()),
+                        Jme.vector(inB.position()),
+                        Jme.matrix(inA.rotation()),
+                        Jme.matrix(inB.rotation()),
+                        RotationOrder.XYZ);
+        for (int dof = 0; dof < 6; dof++) {
+            free(d, dof);
+        }
+        return d;
     }
 
     /**

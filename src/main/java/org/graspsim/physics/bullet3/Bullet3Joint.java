@@ -3,22 +3,31 @@ package org.graspsim.physics.bullet3;
 import com.jme3.bullet.joints.HingeJoint;
 import com.jme3.bullet.joints.New6Dof;
 import com.jme3.bullet.joints.PhysicsJoint;
+import com.jme3.bullet.joints.motors.MotorParam;
+import com.jme3.bullet.joints.motors.RotationMotor;
 import org.graspsim.core.math.Pose;
 import org.graspsim.world.JointPlan;
 import org.graspsim.world.JointType;
 
 /**
  * A joint on Bullet 3. Hinges are {@link HingeJoint}s (Bullet's btHingeConstraint on the joint
- * frames' origins and z axes) with their limits and angular motor; Bullet's hinge angle is {@code
- * offset − ours} (see {@link Bullet3Engine#setHingeLimit}). The motor's impulse bound is per step:
- * the maximum torque times the step, independent of the solver's iterations. Sliders and fixed
- * joints are {@link com.jme3.bullet.joints.New6Dof} constraints, ball joints point-to-point.
+ * frames' origins and z axes) with their limits; a dynamic hinge's motor is a constraint of its own
+ * (see {@code Bullet3Engine.motorConstraint}). Bullet's hinge angle is {@code offset − ours} (see
+ * {@link Bullet3Engine#setHingeLimit}). The motor's impulse bound is per step: the maximum torque
+ * times the step, independent of the solver's iterations. Sliders and fixed joints are {@link
+ * com.jme3.bullet.joints.New6Dof} constraints, ball joints point-to-point.
  */
 final class Bullet3Joint extends org.graspsim.physics.PhysicsJoint {
     private final PhysicsJoint constraint;
 
     /** the hinge, null for other joints */
     private final HingeJoint hinge;
+
+    /** the hinge's motor constraint, null for other joints and kinematic hinges */
+    private final New6Dof motorConstraint;
+
+    /** its rotation motor about the joint frames' z axis, null where there is none */
+    private final RotationMotor motor;
 
     /** Bullet's hinge angle at our zero, rad */
     private final double offset;
@@ -27,7 +36,7 @@ final class Bullet3Joint extends org.graspsim.physics.PhysicsJoint {
     private boolean givenOn;
 
     private float givenVelocity = Float.NaN;
-    private float givenImpulse = Float.NaN;
+    private float givenTorque = Float.NaN;
 
     Bullet3Joint(
             JointPlan plan,
@@ -36,31 +45,39 @@ final class Bullet3Joint extends org.graspsim.physics.PhysicsJoint {
             Pose frameInParent,
             Pose frameInChild,
             PhysicsJoint constraint,
+            New6Dof motorConstraint,
             boolean kinematic,
             double offset) {
         super(plan, parent, child, frameInParent, frameInChild, kinematic);
         this.constraint = constraint;
         this.hinge =
                 plan.type() == JointType.HINGE && constraint instanceof HingeJoint h ? h : null;
+        this.motorConstraint = motorConstraint;
+        this.motor = motorConstraint == null ? null : motorConstraint.getRotationMotor(2);
         this.offset = offset;
     }
 
     @Override
     protected boolean setMotor(boolean on, double targetVelocity, double maxTorque, double dt) {
-        HingeJoint h = hinge;
-        if (h == null) {
+        RotationMotor m = motor;
+        if (m == null) {
             return false;
         }
-        // Bullet's angle runs against ours; the bound is an impulse per step (g·cm²/s)
+        // the motor DOF's angle runs against ours (as Bullet's hinge angle); MaxMotorForce is a
+        // torque (g·cm²/s²): Bullet bounds the row's impulse by it times the step
         float v = on ? (float) -targetVelocity : 0f;
-        float impulse = on ? (float) (maxTorque * INTERNAL_TORQUE_PER_NEWTON_METRE * dt) : 0f;
-        if (on != givenOn
-                || Float.compare(v, givenVelocity) != 0
-                || Float.compare(impulse, givenImpulse) != 0) {
-            h.enableMotor(on, v, impulse);
+        float torque = on ? (float) (maxTorque * INTERNAL_TORQUE_PER_NEWTON_METRE) : 0f;
+        if (on != givenOn) {
+            m.setMotorEnabled(on);
             givenOn = on;
+        }
+        if (on && Float.compare(v, givenVelocity) != 0) {
+            m.set(MotorParam.TargetVelocity, v);
             givenVelocity = v;
-            givenImpulse = impulse;
+        }
+        if (on && Float.compare(torque, givenTorque) != 0) {
+            m.set(MotorParam.MaxMotorForce, torque);
+            givenTorque = torque;
         }
         // the bodies of a joint never sleep (Bullet3Engine), so no activation is needed
         return true;
@@ -82,5 +99,10 @@ final class Bullet3Joint extends org.graspsim.physics.PhysicsJoint {
 
     PhysicsJoint constraint() {
         return constraint;
+    }
+
+    /** The hinge's motor constraint, null where there is none. */
+    New6Dof motorConstraint() {
+        return motorConstraint;
     }
 }
