@@ -73,6 +73,24 @@ public final class Bullet3Engine {
     static final float LIMIT_BIAS = 1.5f;
 
     /**
+     * The bias of a hinge limit that a coupling moves every step ({@link Bullet3Joint#applyLimits},
+     * the Shadow Hand's J1 &le; J2 limit following J2): with Bullet's joint ERP of 0.2 the row asks
+     * for the whole error in one step. Bullet solves a hinge limit only once it is passed at the
+     * step's start, as a stop at rest; a stop that moves by {@code u} per step is then followed
+     * {@code u / (ERP × bias)} behind, 3.3 steps of its travel with {@link #LIMIT_BIAS}, one step
+     * with this. JBullet's limit, active already within its softness margin, needs no such help.
+     * Measured with the J0 sweep of ModelsTest (J1 − J2, worst, mf / ff): 0.55° / 2.7° with 1.5,
+     * 0.24° / 1.29° with 3, 0.23° / 0.69° with 5 (JBullet 0.02° / 1.26°).
+     *
+     * <p>Before the hinge's motor became a constraint of its own (Bullet3Engine#motorConstraint)
+     * the lag was hidden: btHingeConstraint adds the motor's target velocity (times the bias) to
+     * the limit row's target while the limit is active, and the row is unbounded on the side away
+     * from the limit, so a motor pulling away from the limit drove the joint there with unbounded
+     * torque (main: 0.11° / 0.14°).
+     */
+    static final float MOVING_LIMIT_BIAS = 5f;
+
+    /**
      * Bullet 3's "relaxation" of a hinge limit is a restitution (the row asks for minus the
      * incoming velocity): 0 stops the joint at the limit, as JBullet's relaxation 1 does.
      */
@@ -412,7 +430,12 @@ public final class Bullet3Engine {
             offset = h.getHingeAngle() + startAngle(parent, child, frames[0], frames[1]);
             Limit l = plan.limit().orElse(null);
             if (l != null) {
-                setHingeLimit(h, offset, Math.toRadians(l.lower()), Math.toRadians(l.upper()));
+                setHingeLimit(
+                        h,
+                        offset,
+                        Math.toRadians(l.lower()),
+                        Math.toRadians(l.upper()),
+                        LIMIT_BIAS);
             }
             if (!child.isKinematic()) {
                 motor =
@@ -523,6 +546,12 @@ public final class Bullet3Engine {
         d.set(MotorParam.UpperLimit, dof, -1f);
     }
 
+    /** A slider's limits along its axis (the joint frame's z, linear DOF 2), cm. */
+    static void setSliderLimit(New6Dof d, double lo, double hi) {
+        d.set(MotorParam.LowerLimit, 2, (float) lo);
+        d.set(MotorParam.UpperLimit, 2, (float) hi);
+    }
+
     /**
      * Sets a hinge's limits. Bullet's hinge angle runs against ours (a rotation of the child by +φ
      * about the axis is −φ in btHingeConstraint::getHingeAngle, which also matches a rod released
@@ -534,14 +563,10 @@ public final class Bullet3Engine {
      * @param offset Bullet's angle at our zero, rad
      * @param lo our lower limit, rad
      * @param hi our upper limit, rad
+     * @param bias the limit's bias: {@link #LIMIT_BIAS}, or {@link #MOVING_LIMIT_BIAS} for limits a
+     *     coupling moves
      */
-    /** A slider's limits along its axis (the joint frame's z, linear DOF 2), cm. */
-    static void setSliderLimit(New6Dof d, double lo, double hi) {
-        d.set(MotorParam.LowerLimit, 2, (float) lo);
-        d.set(MotorParam.UpperLimit, 2, (float) hi);
-    }
-
-    static void setHingeLimit(HingeJoint h, double offset, double lo, double hi) {
+    static void setHingeLimit(HingeJoint h, double offset, double lo, double hi, float bias) {
         if (lo < -Math.PI || hi > Math.PI) {
             h.setLimit(1f, -1f);
             return;
@@ -550,7 +575,7 @@ public final class Bullet3Engine {
                 (float) (offset - Math.max(lo, hi)),
                 (float) (offset - lo),
                 LIMIT_SOFTNESS,
-                LIMIT_BIAS,
+                bias,
                 LIMIT_RELAXATION);
     }
 }

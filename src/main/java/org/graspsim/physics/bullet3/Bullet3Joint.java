@@ -8,17 +8,26 @@ import com.jme3.bullet.joints.motors.RotationMotor;
 import org.graspsim.core.math.Pose;
 import org.graspsim.world.JointPlan;
 import org.graspsim.world.JointType;
+import org.graspsim.world.Limit;
 
 /**
  * A joint on Bullet 3. Hinges are {@link HingeJoint}s (Bullet's btHingeConstraint on the joint
  * frames' origins and z axes) with their limits; a dynamic hinge's motor is a constraint of its own
  * (see {@code Bullet3Engine.motorConstraint}). Bullet's hinge angle is {@code offset − ours} (see
- * {@link Bullet3Engine#setHingeLimit}). The motor's impulse bound is per step: the maximum torque
- * times the step, independent of the solver's iterations. Sliders and fixed joints are {@link
+ * {@link Bullet3Engine#setHingeLimit}); limits a coupling moves get {@link
+ * Bullet3Engine#MOVING_LIMIT_BIAS}, and such a range narrower than {@link #NARROW_RANGE} is given
+ * as one angle. The motor's impulse bound is per step: the maximum torque times the step,
+ * independent of the solver's iterations. Sliders and fixed joints are {@link
  * com.jme3.bullet.joints.New6Dof} constraints, ball joints point-to-point.
  */
 final class Bullet3Joint extends org.graspsim.physics.PhysicsJoint {
     private final PhysicsJoint constraint;
+
+    /**
+     * A coupling's hinge range narrower than this is given to Bullet as one angle (its middle),
+     * rad: 1e-4 rad, 0.006°.
+     */
+    static final double NARROW_RANGE = 1e-4;
 
     /** the hinge, null for other joints */
     private final HingeJoint hinge;
@@ -93,7 +102,28 @@ final class Bullet3Joint extends org.graspsim.physics.PhysicsJoint {
         if (h == null) {
             return false;
         }
-        Bullet3Engine.setHingeLimit(h, offset, lower, upper);
+        // limits other than the joint's own are a coupling's, moved every step
+        Limit own = plan().limit().orElse(null);
+        boolean isOwn =
+                own != null
+                        && lower == Math.toRadians(own.lower())
+                        && upper == Math.toRadians(own.upper());
+        double lo = lower;
+        double hi = upper;
+        if (!isOwn && hi - lo < NARROW_RANGE) {
+            // btHingeConstraint solves one limit at a time, so a range this narrow (J1 at 0 with
+            // J2 at 0: [0, J2]) has the joint pushed across it and back, one side per step; with
+            // the moving limit's bias that threw MF's J1 20° in one step under 0.4 N·m. Coinciding
+            // limits lock the hinge both ways in one unbounded row
+            lo = (lo + hi) / 2;
+            hi = lo;
+        }
+        Bullet3Engine.setHingeLimit(
+                h,
+                offset,
+                lo,
+                hi,
+                isOwn ? Bullet3Engine.LIMIT_BIAS : Bullet3Engine.MOVING_LIMIT_BIAS);
         return true;
     }
 
