@@ -74,6 +74,24 @@ public final class Bullet3Engine {
     static final float LIMIT_BIAS = 1.5f;
 
     /**
+     * The bias of a hinge limit that a coupling moves every step ({@link Bullet3Joint#applyLimits},
+     * the Shadow Hand's J1 &le; J2 limit following J2): with Bullet's joint ERP of 0.2 the row asks
+     * for the whole error in one step. Bullet solves a hinge limit only once it is passed at the
+     * step's start, as a stop at rest; a stop that moves by {@code u} per step is then followed
+     * {@code u / (ERP × bias)} behind, 3.3 steps of its travel with {@link #LIMIT_BIAS}, one step
+     * with this. JBullet's limit, active already within its softness margin, needs no such help.
+     * Measured with the J0 sweep of ModelsTest (J1 − J2, worst, mf / ff): 0.55° / 2.7° with 1.5,
+     * 0.24° / 1.29° with 3, 0.23° / 0.69° with 5 (JBullet 0.02° / 1.26°).
+     *
+     * <p>Before the hinge's motor became a constraint of its own (Bullet3Engine#motorConstraint)
+     * the lag was hidden: btHingeConstraint adds the motor's target velocity (times the bias) to
+     * the limit row's target while the limit is active, and the row is unbounded on the side away
+     * from the limit, so a motor pulling away from the limit drove the joint there with unbounded
+     * torque (main: 0.11° / 0.14°).
+     */
+    static final float MOVING_LIMIT_BIAS = 5f;
+
+    /**
      * Bullet 3's "relaxation" of a hinge limit is a restitution (the row asks for minus the
      * incoming velocity): 0 stops the joint at the limit, as JBullet's relaxation 1 does.
      */
@@ -196,6 +214,12 @@ public final class Bullet3Engine {
                     c.setCollisionBetweenLinkedBodies(!world.collisionFilter().excludes(j.plan()));
                 }
                 space.addJoint(j.constraint());
+            }
+            if (j.motorConstraint() != null) {
+                j.motorConstraint()
+                        .setCollisionBetweenLinkedBodies(
+                                !world.collisionFilter().excludes(j.plan()));
+                space.addJoint(j.motorConstraint());
             }
         }
         Bullet3World w = new Bullet3World(space, callbacks, all, bodies, softBodies, joints);
@@ -413,15 +437,57 @@ public final class Bullet3Engine {
             }
         }
         double offset = 0;
+        New6Dof motor = null;
         if (c instanceof HingeJoint h) {
             offset = h.getHingeAngle() + startAngle(parent, child, frames[0], frames[1]);
             Limit l = plan.limit().orElse(null);
             if (l != null) {
-                setHingeLimit(h, offset, Math.toRadians(l.lower()), Math.toRadians(l.upper()));
+                setHingeLimit(
+                        h,
+                        offset,
+                        Math.toRadians(l.lower()),
+                        Math.toRadians(l.upper()),
+                        LIMIT_BIAS);
+            }
+            if (!child.isKinematic()) {
+                motor =
+                        motorConstraint(
+                                parent.rigidBody(), child.rigidBody(), frames[0], frames[1]);
             }
         }
         return new Bullet3Joint(
-                plan, parent, child, frames[0], frames[1], c, child.isKinematic(), offset);
+                plan, parent, child, frames[0], frames[1], c, motor, child.isKinematic(), offset);
+    }
+
+    /**
+     * A hinge's motor as a constraint of its own: a {@link New6Dof} on the joint frames with every
+     * DOF free and the rotation motor about z (DOF 5), one solver row while the motor is on, none
+     * while it is off.
+     *
+     * <p>Why not btHingeConstraint's own motor: Bullet 3 solves a hinge's motor and limit in one
+     * row, and while the limit is active the row's impulse bounds are the limit's (one-sided), not
+     * the motor's. A hinge resting on a limit and pulled away from it by a load then has no motor
+     * for that step: the load accelerates it freely. Measured with the hand's MF J1 (limits 0 ..
+     * J2's angle, J1 at 0) and 0.1 N·m, below J1's 0.25 N·m motor: J1 jumped 13.6° in one 2 ms step
+     * (0.4 N·m: 97°, the divergence guard stopped the run); JBullet's hinge, with separate limit
+     * and motor impulses, moves it 0.009°. btGeneric6DofSpring2Constraint gives motor and limit
+     * separate rows, as JBullet does.
+     */
+    private static New6Dof motorConstraint(
+            PhysicsRigidBody a, PhysicsRigidBody b, Pose inA, Pose inB) {
+        New6Dof d =
+                new New6Dof(
+                        a,
+                        b,
+                        Jme.vector(inA.position()),
+                        Jme.vector(inB.position()),
+                        Jme.matrix(inA.rotation()),
+                        Jme.matrix(inB.rotation()),
+                        RotationOrder.XYZ);
+        for (int dof = 0; dof < 6; dof++) {
+            free(d, dof);
+        }
+        return d;
     }
 
     /**
@@ -492,6 +558,12 @@ public final class Bullet3Engine {
         d.set(MotorParam.UpperLimit, dof, -1f);
     }
 
+    /** A slider's limits along its axis (the joint frame's z, linear DOF 2), cm. */
+    static void setSliderLimit(New6Dof d, double lo, double hi) {
+        d.set(MotorParam.LowerLimit, 2, (float) lo);
+        d.set(MotorParam.UpperLimit, 2, (float) hi);
+    }
+
     /**
      * Sets a hinge's limits. Bullet's hinge angle runs against ours (a rotation of the child by +φ
      * about the axis is −φ in btHingeConstraint::getHingeAngle, which also matches a rod released
@@ -503,14 +575,10 @@ public final class Bullet3Engine {
      * @param offset Bullet's angle at our zero, rad
      * @param lo our lower limit, rad
      * @param hi our upper limit, rad
+     * @param bias the limit's bias: {@link #LIMIT_BIAS}, or {@link #MOVING_LIMIT_BIAS} for limits a
+     *     coupling moves
      */
-    /** A slider's limits along its axis (the joint frame's z, linear DOF 2), cm. */
-    static void setSliderLimit(New6Dof d, double lo, double hi) {
-        d.set(MotorParam.LowerLimit, 2, (float) lo);
-        d.set(MotorParam.UpperLimit, 2, (float) hi);
-    }
-
-    static void setHingeLimit(HingeJoint h, double offset, double lo, double hi) {
+    static void setHingeLimit(HingeJoint h, double offset, double lo, double hi, float bias) {
         if (lo < -Math.PI || hi > Math.PI) {
             h.setLimit(1f, -1f);
             return;
@@ -519,7 +587,7 @@ public final class Bullet3Engine {
                 (float) (offset - Math.max(lo, hi)),
                 (float) (offset - lo),
                 LIMIT_SOFTNESS,
-                LIMIT_BIAS,
+                bias,
                 LIMIT_RELAXATION);
     }
 }
