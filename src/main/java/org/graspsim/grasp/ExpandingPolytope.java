@@ -1,10 +1,6 @@
 package org.graspsim.grasp;
 
-import java.util.ArrayDeque;
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.List;
-import java.util.PriorityQueue;
 
 /**
  * The distance from the origin, inside a point set's convex hull, to the hull's boundary: the
@@ -18,50 +14,53 @@ import java.util.PriorityQueue;
  * b: b is the answer and n the weakest direction. Otherwise p is added to P as in Quickhull (the
  * facets visible from p, found by a search from F over neighbours, are replaced by the cone from p
  * to their horizon) and the loop repeats.
+ *
+ * <p>An instance is a workspace: its facets live in primitive arrays (vertices, normals, offsets,
+ * neighbours and flags indexed by facet number) and its priority queue is a binary heap of facet
+ * numbers, all kept between runs, so that a sensor evaluating every step allocates almost nothing.
+ * One instance serves one thread at a time.
  */
 final class ExpandingPolytope {
     /** the answer: the smallest facet offset, its unit outward normal and the facets built */
     record Result(double offset, double[] normal, int facetsBuilt) {}
 
-    private final double[][] points;
-    private final int dim;
-    private final double tolerance;
-    private final double[] interior;
-    private final double[][] rows;
+    private static final byte DEAD = 1;
+    private static final byte VISIBLE = 2;
+    private static final byte EXACT = 4;
+
     private final RidgeTable ridges = new RidgeTable();
+
+    // the current run's input
+    private double[] pts = new double[0];
+    private int n;
+    private int dim;
+    private double tolerance;
+    private double[] interior = new double[0];
+    private double[][] rows = new double[0][];
+
+    // the polytope's vertices by label (the order they joined it): their point indices
+    private int[] vertexPoint = new int[16];
+    private int labels;
+
+    // facets, by number: vertex labels, ascending, and neighbours (dim each; neighbour i is across
+    // from vertex i), unit outward normal (dim), offset, flags
+    private int[] fVert = new int[0];
+    private int[] fNbr = new int[0];
+    private double[] fNorm = new double[0];
+    private double[] fOff = new double[0];
+    private byte[] fFlag = new byte[0];
+    private int facets;
     private int built;
 
-    private static final class Facet {
-        final int[] vertices;
-        final double[] normal;
-        double offset;
-        final Facet[] neighbours;
-        boolean dead;
-        boolean visible;
-        boolean exact;
-
-        Facet(int[] vertices, int dim) {
-            this.vertices = vertices;
-            this.normal = new double[dim];
-            this.neighbours = new Facet[dim];
-        }
-    }
-
-    private ExpandingPolytope(double[][] points, int dim, double tolerance, int[] simplex) {
-        this.points = points;
-        this.dim = dim;
-        this.tolerance = tolerance;
-        this.interior = new double[dim];
-        for (int v : simplex) {
-            for (int c = 0; c < dim; c++) {
-                interior[c] += points[v][c] / (dim + 1);
-            }
-        }
-        this.rows = new double[dim - 1][dim];
-    }
+    // the heap of facet numbers by offset, the visible facets of a new point, the new facets
+    private int[] heap = new int[64];
+    private int heapSize;
+    private int[] vis = new int[64];
+    private int[] created = new int[64];
+    private int createdCount;
 
     /**
-     * Runs the expansion.
+     * Runs the expansion in a fresh workspace.
      *
      * @param points the points, each of length dim
      * @param dim the dimension
@@ -72,83 +71,143 @@ final class ExpandingPolytope {
      *     up (the facet cap, or a degenerate new facet)
      */
     static Result of(double[][] points, int dim, int[] simplex, double tolerance, int maxFacets) {
-        if (dim > 6 || dim < 3 || points.length > 0xFFFF) {
-            return null; // the ridge keys hold at most four 16-bit indices
-        }
-        return new ExpandingPolytope(points, dim, tolerance, simplex).run(simplex, maxFacets);
+        return new ExpandingPolytope().run(points, dim, simplex, tolerance, maxFacets);
     }
 
-    private Result run(int[] simplex, int maxFacets) {
-        List<Facet> initial = new ArrayList<>(dim + 1);
+    /**
+     * Runs the expansion, reusing this workspace's arrays.
+     *
+     * @param points the points, each of length dim
+     * @param dim the dimension
+     * @param simplex dim+1 affinely independent point indices whose simplex holds the origin
+     * @param tolerance the plane tolerance, in the points' units
+     * @param maxFacets give up after building this many facets
+     * @return as {@link #of}
+     */
+    Result run(double[][] points, int dim, int[] simplex, double tolerance, int maxFacets) {
+        if (dim > 6 || dim < 3 || points.length > 0xFFFF) {
+            return null; // the ridge keys hold at most four 16-bit labels
+        }
+        load(points, dim, tolerance, simplex);
         for (int skip = 0; skip <= dim; skip++) {
-            int[] verts = new int[dim];
+            int f = newFacet();
             for (int i = 0, k = 0; i <= dim; i++) {
                 if (i != skip) {
-                    verts[k++] = simplex[i];
+                    fVert[f * dim + k++] = i; // the simplex's vertex i has label i
                 }
             }
-            Facet f = new Facet(verts, dim);
             if (!plane(f)) {
                 return null;
             }
-            f.exact = true;
-            initial.add(f);
+            fFlag[f] = EXACT;
         }
-        for (int s = 0; s <= dim; s++) {
-            Facet f = initial.get(s);
+        for (int f = 0; f <= dim; f++) {
             for (int i = 0; i < dim; i++) {
-                f.neighbours[i] = initial.get(indexOf(simplex, f.vertices[i]));
+                fNbr[f * dim + i] = fVert[f * dim + i]; // the facet skipping that vertex
             }
+            push(f);
         }
-        PriorityQueue<Facet> queue =
-                new PriorityQueue<>((a, b) -> Double.compare(a.offset, b.offset));
-        queue.addAll(initial);
-        while (!queue.isEmpty()) {
-            Facet f = queue.poll();
-            if (f.dead) {
+        while (heapSize > 0) {
+            int f = pop();
+            if ((fFlag[f] & DEAD) != 0) {
                 continue;
             }
             int best = -1;
             double reach = Double.NEGATIVE_INFINITY;
-            for (int i = 0; i < points.length; i++) {
-                double d = LinearAlgebra.dot(f.normal, points[i]);
+            int nf = f * dim;
+            for (int i = 0, o = 0; i < n; i++, o += dim) {
+                double d = 0;
+                for (int c = 0; c < dim; c++) {
+                    d += fNorm[nf + c] * pts[o + c];
+                }
                 if (d > reach) {
                     reach = d;
                     best = i;
                 }
             }
-            if (reach - f.offset <= tolerance) {
-                if (f.exact) {
-                    return new Result(f.offset, f.normal.clone(), built);
+            if (reach - fOff[f] <= tolerance) {
+                if ((fFlag[f] & EXACT) != 0) {
+                    return new Result(fOff[f], Arrays.copyOfRange(fNorm, nf, nf + dim), built);
                 }
                 // the pencil-derived plane: recompute it from the vertices and look again
                 if (!plane(f)) {
                     return null;
                 }
-                f.exact = true;
-                queue.add(f);
+                fFlag[f] |= EXACT;
+                push(f);
                 continue;
             }
-            List<Facet> created = addPoint(best, f);
-            if (created == null || built > maxFacets) {
+            if (!addPoint(best, f) || built > maxFacets) {
                 return null;
             }
-            queue.addAll(created);
+            for (int k = 0; k < createdCount; k++) {
+                push(created[k]);
+            }
         }
         return null;
     }
 
-    private static int indexOf(int[] a, int v) {
-        for (int i = 0; i < a.length; i++) {
-            if (a[i] == v) {
-                return i;
+    private void load(double[][] points, int dim, double tolerance, int[] simplex) {
+        this.n = points.length;
+        this.dim = dim;
+        this.tolerance = tolerance;
+        if (pts.length < n * dim) {
+            pts = new double[n * dim];
+        }
+        for (int i = 0; i < n; i++) {
+            System.arraycopy(points[i], 0, pts, i * dim, dim);
+        }
+        if (interior.length != dim) {
+            interior = new double[dim];
+            rows = new double[dim - 1][dim];
+        }
+        Arrays.fill(interior, 0);
+        for (int v : simplex) {
+            for (int c = 0; c < dim; c++) {
+                interior[c] += points[v][c] / (dim + 1);
             }
         }
-        throw new IllegalStateException("vertex " + v + " not in " + Arrays.toString(a));
+        vertexPoint = ensure(vertexPoint, n);
+        System.arraycopy(simplex, 0, vertexPoint, 0, dim + 1);
+        labels = dim + 1;
+        facets = 0;
+        built = 0;
+        heapSize = 0;
+    }
+
+    /** A new facet's number (its flags cleared); the arrays grow as needed. */
+    private int newFacet() {
+        if (facets == fOff.length) {
+            int cap = Math.max(256, facets * 2);
+            fVert = Arrays.copyOf(fVert, cap * dim);
+            fNbr = Arrays.copyOf(fNbr, cap * dim);
+            fNorm = Arrays.copyOf(fNorm, cap * dim);
+            fOff = Arrays.copyOf(fOff, cap);
+            fFlag = Arrays.copyOf(fFlag, cap);
+        } else if (fVert.length < fOff.length * dim) {
+            // the dimension grew since the arrays were sized
+            fVert = Arrays.copyOf(fVert, fOff.length * dim);
+            fNbr = Arrays.copyOf(fNbr, fOff.length * dim);
+            fNorm = Arrays.copyOf(fNorm, fOff.length * dim);
+        }
+        fFlag[facets] = 0;
+        return facets++;
+    }
+
+    /** The signed distance of point p from facet f's plane. */
+    private double distance(int f, int p) {
+        double d = 0;
+        int nf = f * dim;
+        int o = p * dim;
+        for (int c = 0; c < dim; c++) {
+            d += fNorm[nf + c] * pts[o + c];
+        }
+        return d - fOff[f];
     }
 
     /**
-     * Adds point p, outside facet start; returns the new facets, or null if one is degenerate.
+     * Adds point p, outside facet start; the new facets are then {@code created[0..createdCount)};
+     * false if one is degenerate.
      *
      * <p>A new facet spans a horizon ridge (shared by a visible facet f and a hidden one g) and p.
      * The hyperplanes through a ridge form a pencil spanned by those of f and g, so the new plane
@@ -156,129 +215,161 @@ final class ExpandingPolytope {
      * p, and both weights are positive (d_f &gt; tolerance &ge; d_g), so it faces out. The plane of
      * the facet that ends the search is recomputed from its vertices.
      */
-    private List<Facet> addPoint(int p, Facet start) {
-        double[] x = points[p];
-        List<Facet> visible = new ArrayList<>();
-        ArrayDeque<Facet> bfs = new ArrayDeque<>();
-        start.visible = true;
-        bfs.add(start);
-        while (!bfs.isEmpty()) {
-            Facet f = bfs.poll();
-            visible.add(f);
-            for (Facet g : f.neighbours) {
-                if (!g.visible && LinearAlgebra.dot(g.normal, x) - g.offset > tolerance) {
-                    g.visible = true;
-                    bfs.add(g);
+    private boolean addPoint(int p, int start) {
+        int visCount = 0;
+        fFlag[start] |= VISIBLE;
+        vis = ensure(vis, 1);
+        vis[visCount++] = start;
+        for (int h = 0; h < visCount; h++) {
+            int f = vis[h];
+            for (int i = 0; i < dim; i++) {
+                int g = fNbr[f * dim + i];
+                if ((fFlag[g] & VISIBLE) == 0 && distance(g, p) > tolerance) {
+                    fFlag[g] |= VISIBLE;
+                    vis = ensure(vis, visCount + 1);
+                    vis[visCount++] = g;
                 }
             }
         }
         int horizon = 0;
-        for (Facet f : visible) {
-            for (Facet g : f.neighbours) {
-                horizon += g.visible ? 0 : 1;
+        for (int h = 0; h < visCount; h++) {
+            int f = vis[h];
+            for (int i = 0; i < dim; i++) {
+                horizon += (fFlag[fNbr[f * dim + i]] & VISIBLE) != 0 ? 0 : 1;
             }
         }
-        List<Facet> created = new ArrayList<>(horizon);
+        created = ensure(created, horizon);
+        createdCount = 0;
+        int label = labels++; // above every label so far: the new facets stay sorted
+        vertexPoint[label] = p;
         ridges.startGeneration(horizon * (dim - 1));
-        for (Facet f : visible) {
-            double df = LinearAlgebra.dot(f.normal, x) - f.offset;
+        for (int h = 0; h < visCount; h++) {
+            int f = vis[h];
+            double df = distance(f, p);
             for (int i = 0; i < dim; i++) {
-                Facet g = f.neighbours[i];
-                if (g.visible) {
+                int g = fNbr[f * dim + i];
+                if ((fFlag[g] & VISIBLE) != 0) {
                     continue;
                 }
-                int[] verts = f.vertices.clone();
-                verts[i] = p;
-                Facet c = new Facet(verts, dim);
-                double dg = LinearAlgebra.dot(g.normal, x) - g.offset;
+                int c = newFacet(); // may grow the arrays: index them only after this
+                int cv = c * dim;
+                int fv = f * dim;
+                int gv = g * dim;
+                // f's vertices but i (still ascending), then the new one; g is across from it
+                System.arraycopy(fVert, fv, fVert, cv, i);
+                System.arraycopy(fVert, fv + i + 1, fVert, cv + i, dim - 1 - i);
+                fVert[cv + dim - 1] = label;
+                double dg = distance(g, p);
                 double len = 0;
                 for (int k = 0; k < dim; k++) {
-                    c.normal[k] = df * g.normal[k] - dg * f.normal[k];
-                    len += c.normal[k] * c.normal[k];
+                    double v = df * fNorm[gv + k] - dg * fNorm[fv + k];
+                    fNorm[cv + k] = v;
+                    len += v * v;
                 }
                 len = Math.sqrt(len);
                 if (!(len > 1e-12 * df)) {
-                    return null;
+                    return false;
                 }
                 for (int k = 0; k < dim; k++) {
-                    c.normal[k] /= len;
+                    fNorm[cv + k] /= len;
                 }
-                c.offset = (df * g.offset - dg * f.offset) / len;
+                fOff[c] = (df * fOff[g] - dg * fOff[f]) / len;
                 built++;
-                c.neighbours[i] = g;
-                g.neighbours[indexOfNeighbour(g, f)] = c;
-                int ci = created.size();
-                created.add(c);
-                for (int j = 0; j < dim; j++) {
-                    if (j == i) {
-                        continue;
-                    }
-                    long key = ridgeKey(f.vertices, i, j);
-                    int other = ridges.removeOrPut(key, ci * 8 + j);
+                fNbr[cv + dim - 1] = g;
+                fNbr[gv + indexOfNeighbour(g, f)] = c;
+                created[createdCount++] = c;
+                for (int j = 0; j < dim - 1; j++) {
+                    long key = ridgeKey(fVert, cv, dim - 1, j);
+                    int other = ridges.removeOrPut(key, c * 8 + j);
                     if (other >= 0) {
-                        Facet o = created.get(other >> 3);
-                        c.neighbours[j] = o;
-                        o.neighbours[other & 7] = c;
+                        int o = other >> 3;
+                        fNbr[cv + j] = o;
+                        fNbr[o * dim + (other & 7)] = c;
                     }
                 }
             }
         }
         if (ridges.size() != 0) {
-            return null;
+            return false;
         }
-        for (Facet f : visible) {
-            f.dead = true;
+        for (int h = 0; h < visCount; h++) {
+            fFlag[vis[h]] |= DEAD;
         }
-        return created;
+        return true;
+    }
+
+    private static int[] ensure(int[] a, int size) {
+        return size <= a.length ? a : Arrays.copyOf(a, Math.max(size, 2 * a.length));
     }
 
     /**
-     * The ridge of a new facet across from its vertex j: the new point and the visible facet's
-     * vertices but i and j, keyed by those (at most 4) sorted indices, 16 bits each.
+     * The ridge of a new facet across from its vertex j (not the new one): the new vertex and the
+     * facet's other old vertices, keyed by those (at most 4, ascending: v[from..from+old) but j)
+     * labels, 16 bits each.
      */
-    private static long ridgeKey(int[] v, int i, int j) {
-        int[] q = {-1, -1, -1, -1};
-        int n = 0;
-        for (int k = 0; k < v.length; k++) {
-            if (k != i && k != j) {
-                q[n++] = v[k];
+    private static long ridgeKey(int[] v, int from, int old, int j) {
+        long key = 0;
+        for (int k = 0; k < old; k++) {
+            if (k != j) {
+                key = (key << 16) | v[from + k];
             }
         }
-        int a = q[0];
-        int b = q[1];
-        int c = q[2];
-        int d = q[3];
-        int t;
-        // a sorting network for four (absent ones are -1)
-        if (a > b) {
-            t = a;
-            a = b;
-            b = t;
+        return key;
+    }
+
+    private int indexOfNeighbour(int g, int f) {
+        int gv = g * dim;
+        for (int k = 0; k < dim; k++) {
+            if (fNbr[gv + k] == f) {
+                return k;
+            }
         }
-        if (c > d) {
-            t = c;
-            c = d;
-            d = t;
+        throw new IllegalStateException("expanding polytope: neighbour links broken");
+    }
+
+    // the heap, ordered as java.util.PriorityQueue orders by offset
+
+    private void push(int f) {
+        heap = ensure(heap, heapSize + 1);
+        int k = heapSize++;
+        double key = fOff[f];
+        while (k > 0) {
+            int parent = (k - 1) >>> 1;
+            int e = heap[parent];
+            if (Double.compare(key, fOff[e]) >= 0) {
+                break;
+            }
+            heap[k] = e;
+            k = parent;
         }
-        if (a > c) {
-            t = a;
-            a = c;
-            c = t;
+        heap[k] = f;
+    }
+
+    private int pop() {
+        int result = heap[0];
+        int size = --heapSize;
+        if (size > 0) {
+            int x = heap[size];
+            double key = fOff[x];
+            int k = 0;
+            int half = size >>> 1;
+            while (k < half) {
+                int child = 2 * k + 1;
+                int cf = heap[child];
+                int right = child + 1;
+                if (right < size && Double.compare(fOff[cf], fOff[heap[right]]) > 0) {
+                    child = right;
+                    cf = heap[child];
+                }
+                if (Double.compare(key, fOff[cf]) <= 0) {
+                    break;
+                }
+                heap[k] = cf;
+                k = child;
+            }
+            heap[k] = x;
         }
-        if (b > d) {
-            t = b;
-            b = d;
-            d = t;
-        }
-        if (b > c) {
-            t = b;
-            b = c;
-            c = t;
-        }
-        return ((long) (a & 0xFFFF) << 48)
-                | ((long) (b & 0xFFFF) << 32)
-                | ((long) (c & 0xFFFF) << 16)
-                | (d & 0xFFFF);
+        return result;
     }
 
     /** An open-addressing map from ridge keys to (new facet, vertex) codes, reused per point. */
@@ -332,41 +423,37 @@ final class ExpandingPolytope {
         }
     }
 
-    private static int indexOfNeighbour(Facet g, Facet f) {
-        for (int k = 0; k < g.neighbours.length; k++) {
-            if (g.neighbours[k] == f) {
-                return k;
-            }
-        }
-        throw new IllegalStateException("expanding polytope: neighbour links broken");
-    }
-
     /**
      * Sets the facet's unit normal (away from the interior point) and offset; false when its
      * vertices are affinely dependent (the interior point lies on its plane).
      */
-    private boolean plane(Facet f) {
-        double[] v0 = points[f.vertices[0]];
+    private boolean plane(int f) {
+        int v0 = vertexPoint[fVert[f * dim]] * dim;
         for (int r = 1; r < dim; r++) {
-            double[] v = points[f.vertices[r]];
+            int v = vertexPoint[fVert[f * dim + r]] * dim;
             for (int c = 0; c < dim; c++) {
-                rows[r - 1][c] = v[c] - v0[c];
+                rows[r - 1][c] = pts[v + c] - pts[v0 + c];
             }
         }
-        double[] n = LinearAlgebra.nullVector(rows, dim);
-        double b = LinearAlgebra.dot(n, v0);
-        double side = LinearAlgebra.dot(n, interior) - b;
+        double[] nv = LinearAlgebra.nullVector(rows, dim);
+        double b = 0;
+        double side = 0;
+        for (int c = 0; c < dim; c++) {
+            b += nv[c] * pts[v0 + c];
+            side += nv[c] * interior[c];
+        }
+        side -= b;
         if (!(Math.abs(side) > tolerance) || !Double.isFinite(b)) {
             return false;
         }
         if (side > 0) {
             for (int c = 0; c < dim; c++) {
-                n[c] = -n[c];
+                nv[c] = -nv[c];
             }
             b = -b;
         }
-        System.arraycopy(n, 0, f.normal, 0, dim);
-        f.offset = b;
+        System.arraycopy(nv, 0, fNorm, f * dim, dim);
+        fOff[f] = b;
         return true;
     }
 }

@@ -43,6 +43,9 @@ public final class GraspAnalysis {
     private final int linfCap;
     private final boolean volume;
 
+    /** the epsilon's workspace (its arrays reused between evaluations; guarded by itself) */
+    private final WrenchSpaceEpsilon workspace = new WrenchSpaceEpsilon();
+
     /**
      * An analysis with the L1 volume.
      *
@@ -160,7 +163,10 @@ public final class GraspAnalysis {
         double scale = maxAbs(all);
         double tolerance = ConvexHullNd.RELATIVE_TOLERANCE * Math.max(scale, Double.MIN_NORMAL);
         int rank = LinearAlgebra.rank(all, DIM, 1e-9 * Math.max(1, scale));
-        WrenchSpaceEpsilon.Result e = WrenchSpaceEpsilon.of(all, DIM, tolerance);
+        WrenchSpaceEpsilon.Result e;
+        synchronized (workspace) {
+            e = workspace.epsilon(all, DIM, tolerance);
+        }
         boolean closure =
                 e.fullDimensional()
                         && e.originInside()

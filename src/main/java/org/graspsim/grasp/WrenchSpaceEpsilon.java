@@ -44,10 +44,14 @@ final class WrenchSpaceEpsilon {
             int facetsBuilt,
             boolean fallback) {}
 
-    private WrenchSpaceEpsilon() {}
+    /** the expanding polytope's workspace, reused by every evaluation of this instance */
+    private final ExpandingPolytope polytope = new ExpandingPolytope();
+
+    /** A workspace; one instance serves one thread at a time. */
+    WrenchSpaceEpsilon() {}
 
     /**
-     * The epsilon of a set.
+     * The epsilon of a set, in a fresh workspace.
      *
      * @param points the wrenches, each of length dim (not modified)
      * @param dim the dimension
@@ -55,6 +59,18 @@ final class WrenchSpaceEpsilon {
      * @return the epsilon and its direction
      */
     static Result of(double[][] points, int dim, double tolerance) {
+        return new WrenchSpaceEpsilon().epsilon(points, dim, tolerance);
+    }
+
+    /**
+     * The epsilon of a set, reusing this workspace.
+     *
+     * @param points the wrenches, each of length dim (not modified)
+     * @param dim the dimension
+     * @param tolerance the plane tolerance, in the points' units
+     * @return the epsilon and its direction
+     */
+    Result epsilon(double[][] points, int dim, double tolerance) {
         if (points.length == 0) {
             double[] u = new double[dim];
             u[0] = 1;
@@ -77,8 +93,7 @@ final class WrenchSpaceEpsilon {
         if (simplex == null) {
             return new Result(0, orthogonal(dim, basis), false, true, 0, false);
         }
-        ExpandingPolytope.Result r =
-                ExpandingPolytope.of(points, dim, simplex, tolerance, MAX_FACETS);
+        ExpandingPolytope.Result r = polytope.run(points, dim, simplex, tolerance, MAX_FACETS);
         if (r == null) {
             return fromHull(points, dim);
         }
