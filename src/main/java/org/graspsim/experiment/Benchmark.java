@@ -174,7 +174,7 @@ public final class Benchmark {
                         "one L1 grasp evaluation (force closure, epsilon, weakest wrench; no volume):"
                                 + " 20 contacts x 8 friction cone edges; thread CPU time after "
                                 + GRASP_WARMUP
-                                + " warm-up evaluations"));
+                                + " warm-up evaluations and batches of 500 until one is no faster"));
         out.add(
                 new Metric(
                         "recording_10min_memory_mb",

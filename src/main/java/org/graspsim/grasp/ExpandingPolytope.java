@@ -49,6 +49,8 @@ final class ExpandingPolytope {
     private double[] fNorm = new double[0];
     private double[] fOff = new double[0];
     private byte[] fFlag = new byte[0];
+    private double[] fDist = new double[0]; // distance of point fDistPoint - 1 from the facet
+    private int[] fDistPoint = new int[0];
     private int facets;
     private int built;
 
@@ -184,6 +186,8 @@ final class ExpandingPolytope {
             fNorm = Arrays.copyOf(fNorm, cap * dim);
             fOff = Arrays.copyOf(fOff, cap);
             fFlag = Arrays.copyOf(fFlag, cap);
+            fDist = Arrays.copyOf(fDist, cap);
+            fDistPoint = Arrays.copyOf(fDistPoint, cap);
         } else if (fVert.length < fOff.length * dim) {
             // the dimension grew since the arrays were sized
             fVert = Arrays.copyOf(fVert, fOff.length * dim);
@@ -191,11 +195,25 @@ final class ExpandingPolytope {
             fNorm = Arrays.copyOf(fNorm, fOff.length * dim);
         }
         fFlag[facets] = 0;
+        fDistPoint[facets] = 0;
         return facets++;
     }
 
-    /** The signed distance of point p from facet f's plane. */
+    /**
+     * The signed distance of point p from facet f's plane, remembered for the point being added
+     * (the search tests a hidden facet once per visible neighbour, the cone needs it again).
+     */
     private double distance(int f, int p) {
+        if (fDistPoint[f] == p + 1) {
+            return fDist[f];
+        }
+        double d = distanceNow(f, p);
+        fDistPoint[f] = p + 1;
+        fDist[f] = d;
+        return d;
+    }
+
+    private double distanceNow(int f, int p) {
         double d = 0;
         int nf = f * dim;
         int o = p * dim;
@@ -270,10 +288,11 @@ final class ExpandingPolytope {
                 if (!(len > 1e-12 * df)) {
                     return false;
                 }
+                double inv = 1 / len;
                 for (int k = 0; k < dim; k++) {
-                    fNorm[cv + k] /= len;
+                    fNorm[cv + k] *= inv;
                 }
-                fOff[c] = (df * fOff[g] - dg * fOff[f]) / len;
+                fOff[c] = (df * fOff[g] - dg * fOff[f]) * inv;
                 built++;
                 fNbr[cv + dim - 1] = g;
                 fNbr[gv + indexOfNeighbour(g, f)] = c;
@@ -377,18 +396,26 @@ final class ExpandingPolytope {
         private long[] keys = new long[1024];
         private int[] values = new int[1024];
         private int[] stamps = new int[1024];
+        private int mask = 1023; // this generation's part of the arrays: a small one stays cached
         private int generation;
         private int size;
 
         /** Empties the table for about {@code expected} entries. */
         void startGeneration(int expected) {
-            if (expected * 2 > keys.length) {
-                int cap = Integer.highestOneBit(Math.max(1, expected * 4 - 1)) << 1;
+            int cap = Integer.highestOneBit(Math.max(1, expected * 2 - 1)) << 1;
+            cap = Math.max(cap, 64);
+            if (cap > keys.length) {
                 keys = new long[cap];
                 values = new int[cap];
                 stamps = new int[cap];
                 generation = 0;
             }
+            if (generation == Integer.MAX_VALUE) {
+                // a long-running sensor: start the stamps again rather than overflow them
+                Arrays.fill(stamps, 0);
+                generation = 0;
+            }
+            mask = cap - 1;
             generation++;
             size = 0;
         }
@@ -399,7 +426,6 @@ final class ExpandingPolytope {
 
         /** Removes and returns the value under key if present; else puts it and returns -1. */
         int removeOrPut(long key, int value) {
-            int mask = keys.length - 1;
             int h = (int) (key ^ (key >>> 29) ^ (key >>> 47)) * 0x9E3779B9;
             int slot = (h ^ (h >>> 16)) & mask;
             int free = -1;

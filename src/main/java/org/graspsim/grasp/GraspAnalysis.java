@@ -162,11 +162,17 @@ public final class GraspAnalysis {
         double[][] all = perContact.stream().flatMap(Arrays::stream).toArray(double[][]::new);
         double scale = maxAbs(all);
         double tolerance = ConvexHullNd.RELATIVE_TOLERANCE * Math.max(scale, Double.MIN_NORMAL);
-        int rank = LinearAlgebra.rank(all, DIM, 1e-9 * Math.max(1, scale));
         WrenchSpaceEpsilon.Result e;
         synchronized (workspace) {
             e = workspace.epsilon(all, DIM, tolerance);
         }
+        double rankTolerance = 1e-9 * Math.max(1, scale);
+        // a ball of radius ε > the rank tolerance inside the hull: every direction has a wrench
+        // reaching ε along it, so the greedy rank picks 6 residuals above the tolerance
+        int rank =
+                e.originInside() && e.fullDimensional() && e.epsilon() > rankTolerance
+                        ? DIM
+                        : LinearAlgebra.rank(all, DIM, rankTolerance);
         boolean closure =
                 e.fullDimensional()
                         && e.originInside()

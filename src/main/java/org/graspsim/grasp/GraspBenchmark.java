@@ -41,8 +41,18 @@ public final class GraspBenchmark {
         return cs;
     }
 
+    /** warm-up evaluations per batch once the fixed warm-up is done */
+    private static final int BATCH = 500;
+
+    /** at most this many batches beyond the fixed warm-up */
+    private static final int MAX_BATCHES = 20;
+
     /**
-     * Times evaluations after a warm-up.
+     * Times evaluations after a warm-up: {@code warmup} evaluations, then batches of {@value
+     * #BATCH} until one is no faster than 0.97 times the fastest before it (at most {@value
+     * #MAX_BATCHES}): the JIT compiles the evaluation's methods in the background, and in a JVM
+     * whose compiler is still busy with other code (the benchmark's physics runs before it) a fixed
+     * count can end before the compiled code is in use.
      *
      * @param warmup evaluations first, not timed
      * @param runs timed evaluations
@@ -53,12 +63,24 @@ public final class GraspBenchmark {
     public static double medianMillis(int warmup, int runs) {
         List<GraspContact> cs = contacts();
         GraspAnalysis a = new GraspAnalysis(FrictionCone.DEFAULT_EDGES, false, 1, false);
+        java.lang.management.ThreadMXBean cpu =
+                java.lang.management.ManagementFactory.getThreadMXBean();
         double sink = 0;
         for (int i = 0; i < warmup; i++) {
             sink += a.evaluate(cs, Vec3.ZERO, 3).epsilonL1();
         }
-        java.lang.management.ThreadMXBean cpu =
-                java.lang.management.ManagementFactory.getThreadMXBean();
+        long best = Long.MAX_VALUE;
+        for (int b = 0; b < MAX_BATCHES; b++) {
+            long t0 = cpu.getCurrentThreadCpuTime();
+            for (int i = 0; i < BATCH; i++) {
+                sink += a.evaluate(cs, Vec3.ZERO, 3).epsilonL1();
+            }
+            long t = cpu.getCurrentThreadCpuTime() - t0;
+            if (t > 0.97 * best) {
+                break;
+            }
+            best = Math.min(best, t);
+        }
         double[] ms = new double[Math.max(1, runs)];
         for (int i = 0; i < ms.length; i++) {
             long t0 = cpu.getCurrentThreadCpuTime();
