@@ -97,8 +97,11 @@ public final class GraspQualityExperiment implements Experiment {
                 "grasp-quality.csv",
                 List.of("mass_g", "dx_cm", "epsilon_l1", "force_closure", "slide_cm", "held"),
                 rows);
-        double[] eps = rows.stream().mapToDouble(r -> r[2]).toArray();
-        double[] slide = rows.stream().mapToDouble(r -> r[4]).toArray();
+        // joined in the order of epsilon (as the grasp-lift plot): a curve, not the trial order
+        List<double[]> byEpsilon =
+                rows.stream().sorted(java.util.Comparator.comparingDouble(r -> r[2])).toList();
+        double[] eps = byEpsilon.stream().mapToDouble(r -> r[2]).toArray();
+        double[] slide = byEpsilon.stream().mapToDouble(r -> r[4]).toArray();
         run.plot(
                 "epsilon-vs-slide.png",
                 new Plot(
@@ -107,7 +110,8 @@ public final class GraspQualityExperiment implements Experiment {
                         "slide in " + hold + " s, cm",
                         List.of(new Series("trials", eps, slide)),
                         true),
-                "Each point one perturbed grasp (mass, start position)");
+                "Each point one perturbed grasp (mass, start position), joined in the order of"
+                        + " epsilon");
         run.note(
                 String.format(
                         Locale.ROOT,
