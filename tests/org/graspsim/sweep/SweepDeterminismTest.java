@@ -2,6 +2,7 @@ package org.graspsim.sweep;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -123,6 +124,92 @@ class SweepDeterminismTest {
         assertTrue(Files.size(dir.resolve("two/heatmap-s.png")) > 1000);
         assertTrue(
                 Files.size(dir.resolve("two/success-vs-instance_dropper_.position.x.png")) > 1000);
+    }
+
+    private static final String ENGINES =
+            """
+            <sweep name="engines">
+              <scenario file="s.xml"/>
+              <parameter path="engine"><values>jbullet bullet3</values></parameter>
+              <parameter path="instance[dropper].position.x" op="add"><values>0 4</values></parameter>
+            </sweep>
+            """;
+
+    /**
+     * A sweep over both engines: each row names its engine, and {@code graspsim scenario --engine E
+     * --set ...} with the row's engine and changes gives its criteria and, byte for byte, its
+     * timeline; the report's table has a line per target and engine.
+     */
+    @Test
+    void aTwoEngineSweepAgreesWithTheScenarioCommandOnEachEngine() throws IOException {
+        Path scenario = SweepFixture.write(dir);
+        Path sweep = Files.writeString(dir.resolve("engines.xml"), ENGINES);
+        Path out = dir.resolve("engines");
+        SweepFixture.Run run =
+                SweepFixture.main(
+                        "sweep",
+                        sweep.toString(),
+                        "--quick",
+                        "--workers",
+                        "2",
+                        "--out",
+                        out.toString());
+        assertEquals(0, run.code(), run.err());
+        List<String> header = header(out.resolve("results.csv"));
+        assertEquals(
+                List.of(
+                        "variant",
+                        "target",
+                        "repetition",
+                        "engine",
+                        "instance[dropper].position.x+"),
+                header.subList(0, 5));
+        Map<Integer, List<String>> rows = rows(out.resolve("results.csv"));
+        assertEquals(4, rows.size());
+        int engine = header.indexOf("engine");
+        int sha = header.indexOf("timeline_sha256");
+        int changes = header.indexOf("changes");
+        int pass = header.indexOf("pass");
+        assertEquals(
+                List.of("jbullet", "jbullet", "bullet3", "bullet3"),
+                rows.values().stream().map(r -> r.get(engine)).toList());
+        // the same changes on the two engines give two different timelines
+        assertEquals(rows.get(1).get(changes), rows.get(3).get(changes));
+        assertNotEquals(rows.get(1).get(sha), rows.get(3).get(sha));
+        for (int i : rows.keySet()) {
+            List<String> row = rows.get(i);
+            List<String> args =
+                    new ArrayList<>(
+                            List.of(
+                                    "scenario",
+                                    scenario.toString(),
+                                    "--quick",
+                                    "--engine",
+                                    row.get(engine),
+                                    "--out",
+                                    dir.resolve("alone" + i).toString()));
+            for (String c : row.get(changes).split(" ")) {
+                args.addAll(List.of("--set", c));
+            }
+            SweepFixture.Run alone = SweepFixture.main(args.toArray(String[]::new));
+            assertEquals(row.get(pass).equals("pass") ? 0 : 1, alone.code(), alone.err());
+            assertEquals(
+                    row.get(sha),
+                    VariantRunner.sha256(Files.readAllBytes(dir.resolve("alone" + i + "/s.csv"))),
+                    "variant " + i + " on " + row.get(engine));
+            for (List<String> r : csv(dir.resolve("alone" + i + "/results.csv"))) {
+                assertEquals(row.get(engine), r.get(r.size() - 1), r.toString());
+                int col = header.indexOf(r.get(1));
+                assertTrue(col >= 0, r.get(1) + " not in " + header);
+                assertEquals(r.get(3), row.get(col), "variant " + i + ", " + r.get(1));
+            }
+        }
+        String report = Files.readString(out.resolve("report.md"));
+        assertTrue(report.contains("| target | engine | variants |"), report);
+        assertTrue(report.contains("| s | jbullet | 2 |"), report);
+        assertTrue(report.contains("| s | bullet3 | 2 |"), report);
+        assertTrue(report.contains("`graspsim scenario FILE --engine ENGINE --set"), report);
+        assertTrue(Files.size(out.resolve("success-vs-instance_dropper_.position.x.png")) > 1000);
     }
 
     static List<String> header(Path csv) throws IOException {

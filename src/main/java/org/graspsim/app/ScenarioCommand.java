@@ -115,12 +115,18 @@ final class ScenarioCommand implements Callable<Integer> {
         ScenarioExperiment e =
                 ScenarioExperiment.file(file, target, Optional.ofNullable(record), every, changes);
         Path parent = file.toAbsolutePath().getParent();
+        // without --engine: the world's own <engine> (named in results.csv as the engine used)
+        org.graspsim.world.PhysicsEngine used = engine.engine();
+        if (used == null) {
+            used =
+                    org.graspsim.world.xml.WorldReader.read(
+                                    changes.scenario(ScenarioReader.read(file)).world())
+                            .config()
+                            .engine();
+        }
         Outcome outcome =
                 ExperimentCommand.execute(
-                        e,
-                        new ExperimentSettings(
-                                quick, dir, parent, parent, engine.engineOrDefault()),
-                        o);
+                        e, new ExperimentSettings(quick, dir, parent, parent, used), o);
         o.println(
                 name
                         + ": "

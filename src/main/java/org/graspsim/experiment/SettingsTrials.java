@@ -11,6 +11,7 @@ import org.graspsim.core.InputException;
 import org.graspsim.robot.Joint;
 import org.graspsim.robot.sim.SimulatedRobot;
 import org.graspsim.sim.SimulatedWorld;
+import org.graspsim.world.PhysicsEngine;
 
 /**
  * One point of a chapter 7.1 experiment at given settings, for sweeps ({@code graspsim sweep}): the
@@ -86,11 +87,17 @@ public final class SettingsTrials {
      * @param timestep s; 1/timestep must be a whole number of steps per second
      * @param iterations solver iterations
      * @param quick the experiment's quick durations
+     * @param engine the physics engine, null for each world's own
      * @return the outcome
      * @throws InputException for a bad name, setting or world
      */
     public static Outcome run(
-            String experiment, Path worlds, double timestep, int iterations, boolean quick) {
+            String experiment,
+            Path worlds,
+            double timestep,
+            int iterations,
+            boolean quick,
+            PhysicsEngine engine) {
         columns(experiment);
         long sps = Math.round(1 / timestep);
         if (sps < 1 || Math.abs(1.0 / sps - timestep) > 1e-12 * timestep) {
@@ -105,22 +112,24 @@ public final class SettingsTrials {
         SimSettings s = new SimSettings((int) sps, iterations);
         return switch (experiment) {
             case "arm-swing" -> {
-                double e = ArmSwing.run(worlds.resolve("default.xml"), s, null).maxError();
+                double e = ArmSwing.run(worlds.resolve("default.xml"), s, engine).maxError();
                 yield new Outcome(
                         List.of(new Value("ffj3_max_error", e, "deg")),
                         e <= ArmSwingExperiment.THESIS_AT_500,
                         "ffj3_max_error <= 0.2 deg");
             }
-            case "grasp-slip" -> graspSlip(worlds.resolve(GraspSlipExperiment.WORLD), s, quick);
-            default -> speed(worlds, s, quick);
+            case "grasp-slip" ->
+                    graspSlip(worlds.resolve(GraspSlipExperiment.WORLD), s, quick, engine);
+            default -> speed(worlds, s, quick, engine);
         };
     }
 
-    private static Outcome graspSlip(Path world, SimSettings s, boolean quick) {
+    private static Outcome graspSlip(
+            Path world, SimSettings s, boolean quick, PhysicsEngine engine) {
         double seconds = quick ? 2.0 : 6.0;
-        GraspSlip.Hold still = GraspSlip.run(world, s, seconds, false, null);
-        boolean arm = GraspSlip.hasArm(s.load(world));
-        GraspSlip.Hold moving = arm ? GraspSlip.run(world, s, seconds, true, null) : null;
+        GraspSlip.Hold still = GraspSlip.run(world, s, seconds, false, engine);
+        boolean arm = GraspSlip.hasArm(s.load(world, engine));
+        GraspSlip.Hold moving = arm ? GraspSlip.run(world, s, seconds, true, engine) : null;
         return new Outcome(
                 List.of(
                         new Value("slide_down_still", still.slideDown(), "cm"),
@@ -144,13 +153,13 @@ public final class SettingsTrials {
     /** Steps at the thesis's settings before a speed point is measured (the JIT's warm-up). */
     private static final int WARM_UP_STEPS = 3000;
 
-    private static Outcome speed(Path worlds, SimSettings s, boolean quick) {
+    private static Outcome speed(Path worlds, SimSettings s, boolean quick, PhysicsEngine engine) {
         double seconds = quick ? 1.0 : 3.0;
-        Timing free = realTimeFactor(worlds.resolve("default.xml"), true, s, seconds);
+        Timing free = realTimeFactor(worlds.resolve("default.xml"), true, s, seconds, engine);
         Path contactWorld = worlds.resolve(SpeedExperiment.CONTACT_WORLD);
         Timing contact =
                 Files.isRegularFile(contactWorld)
-                        ? realTimeFactor(contactWorld, false, s, seconds)
+                        ? realTimeFactor(contactWorld, false, s, seconds, engine)
                         : new Timing(Double.NaN, Double.NaN);
         double share =
                 Double.isNaN(contact.cpuShare())
@@ -177,8 +186,8 @@ public final class SettingsTrials {
 
     /** As {@code speed}: a warm-up at the thesis's settings, then the point's settings. */
     private static Timing realTimeFactor(
-            Path world, boolean moving, SimSettings s, double seconds) {
-        SimulatedWorld w = SimSettings.THESIS.load(world);
+            Path world, boolean moving, SimSettings s, double seconds, PhysicsEngine engine) {
+        SimulatedWorld w = SimSettings.THESIS.load(world, engine);
         SimulatedRobot hand = SimulatedRobot.attach(w, "hand");
         List<Joint> j3 = new ArrayList<>();
         if (moving) {

@@ -42,8 +42,9 @@ final class SimulatedRig implements Rig {
     public String description() {
         return String.format(
                 Locale.ROOT,
-                "simulator (%s, 1/%.0f s, %d iterations)",
+                "simulator (%s, %s engine, 1/%.0f s, %d iterations)",
                 worldFile,
+                world.world().engine().xmlName(),
                 1 / world.simulator().timestep(),
                 world.simulator().iterations());
     }

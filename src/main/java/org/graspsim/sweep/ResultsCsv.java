@@ -13,10 +13,11 @@ import org.graspsim.core.InputException;
 
 /**
  * {@code results.csv} of a sweep: one row per variant ({@code variant,target,repetition}, the
- * varied parameters, every criterion, {@code pass}, {@code wall_s}, {@code worker}, {@code
- * timeline_sha256}, {@code changes}, {@code error}), appended as each variant finishes. A row is
- * written with one write and flushed; {@link #close()} waits for a row being written, so an
- * interrupted sweep leaves complete rows only, and a cut-off last line is dropped on resume.
+ * varied parameters (first the {@code engine}'s name when it varies), every criterion, {@code
+ * pass}, {@code wall_s}, {@code worker}, {@code timeline_sha256}, {@code changes}, {@code error}),
+ * appended as each variant finishes. A row is written with one write and flushed; {@link #close()}
+ * waits for a row being written, so an interrupted sweep leaves complete rows only, and a cut-off
+ * last line is dropped on resume.
  */
 public final class ResultsCsv implements AutoCloseable {
     /** The columns before the parameters. */
@@ -112,6 +113,10 @@ public final class ResultsCsv implements AutoCloseable {
         cells.add(v.label());
         cells.add(Integer.toString(v.repetition()));
         for (String p : parameters) {
+            if (p.equals(SweepFile.ENGINE)) {
+                cells.add(v.engineName());
+                continue;
+            }
             Double d = v.parameters().get(p);
             cells.add(d == null ? "" : Change.valueText(d));
         }

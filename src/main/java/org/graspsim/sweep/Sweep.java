@@ -36,9 +36,9 @@ public final class Sweep {
     private Sweep() {}
 
     /**
-     * The order variants are handed to the workers: the first of each target, then the second of
-     * each, and so on, so that an interrupted sweep has results for every target (their numbers
-     * stay in design order).
+     * The order variants are handed to the workers: the first of each target (on each engine, when
+     * the engine varies), then the second of each, and so on, so that an interrupted sweep has
+     * results for every target (their numbers stay in design order).
      *
      * @param variants the variants in design order
      * @return the same variants, interleaved across targets
@@ -47,13 +47,23 @@ public final class Sweep {
         Map<String, Integer> count = new HashMap<>();
         Map<Variant, Integer> ordinal = new HashMap<>();
         for (Variant v : variants) {
-            ordinal.put(v, count.merge(v.label() + "\u0000" + v.file(), 1, Integer::sum));
+            ordinal.put(
+                    v,
+                    count.merge(
+                            v.label() + "\u0000" + v.file() + "\u0000" + v.engineName(),
+                            1,
+                            Integer::sum));
         }
         return variants.stream()
                 .sorted(
                         java.util.Comparator.comparingInt((Variant v) -> ordinal.get(v))
                                 .thenComparingInt(Variant::index))
                 .toList();
+    }
+
+    /** A variant's changes as the resume check compares them: its engine, if varied, first. */
+    private static String ran(String changes, String engine) {
+        return engine.isEmpty() ? changes : "--engine " + engine + " " + changes;
     }
 
     /**
@@ -71,8 +81,7 @@ public final class Sweep {
             SweepFile sweep, Options options, VariantExecutor executor, PrintWriter err)
             throws InterruptedException {
         List<Variant> variants = Variants.expand(sweep, options.quick());
-        List<String> parameters =
-                sweep.parameters().stream().map(SweepFile.ParameterSpec::column).toList();
+        List<String> parameters = sweep.parameterColumns();
         List<String> criteria = Variants.criteria(sweep);
         Path csv = options.out().resolve("results.csv");
         Map<Integer, String> done = new HashMap<>();
@@ -88,12 +97,18 @@ public final class Sweep {
         try (ResultsCsv results = ResultsCsv.open(csv, parameters, criteria)) {
             List<String> header = ResultsCsv.header(parameters, criteria);
             int changesAt = header.indexOf("changes");
+            int engineAt = header.indexOf(SweepFile.ENGINE);
             int line = 1;
             for (List<String> row : ResultsCsv.rows(csv)) {
                 line++;
                 if (row.size() != header.size()
                         || !row.get(0).matches("[1-9][0-9]*")
-                        || done.put(Integer.parseInt(row.get(0)), row.get(changesAt)) != null) {
+                        || done.put(
+                                        Integer.parseInt(row.get(0)),
+                                        ran(
+                                                row.get(changesAt),
+                                                engineAt < 0 ? "" : row.get(engineAt)))
+                                != null) {
                     throw new InputException(
                             csv
                                     + ":"
@@ -107,7 +122,8 @@ public final class Sweep {
             }
             for (Variant v : variants) {
                 String had = done.get(v.index());
-                if (had != null && !had.equals(v.changes().toString())) {
+                String now = ran(v.changes().toString(), v.engineName());
+                if (had != null && !had.equals(now)) {
                     throw new InputException(
                             csv
                                     + ": variant "
@@ -115,7 +131,7 @@ public final class Sweep {
                                     + " was run with '"
                                     + had
                                     + "', but the sweep file now gives '"
-                                    + v.changes()
+                                    + now
                                     + "'; give another --out");
                 }
             }

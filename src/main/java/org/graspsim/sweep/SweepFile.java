@@ -7,6 +7,7 @@ import java.util.Objects;
 import java.util.OptionalDouble;
 import java.util.OptionalInt;
 import org.graspsim.core.SourceLocation;
+import org.graspsim.world.PhysicsEngine;
 
 /**
  * A sweep file as read ({@code docs/sweep-format.md}): what runs, which parameters vary and how the
@@ -18,6 +19,8 @@ import org.graspsim.core.SourceLocation;
  * @param targets the scenarios and experiments each variant runs, in file order
  * @param parameters the varied parameters, in file order
  * @param design how the variants are chosen
+ * @param engines the engines of a {@code <parameter path="engine">}, in file order; empty: every
+ *     variant runs on its world's own engine
  */
 public record SweepFile(
         Path file,
@@ -25,13 +28,53 @@ public record SweepFile(
         String description,
         List<TargetSpec> targets,
         List<ParameterSpec> parameters,
-        Design design) {
+        Design design,
+        List<PhysicsEngine> engines) {
+    /** The results.csv column of the engine, when the sweep varies it. */
+    public static final String ENGINE = "engine";
+
     /** Copies the lists. */
     public SweepFile {
         Objects.requireNonNull(file, "file");
         targets = List.copyOf(targets);
         parameters = List.copyOf(parameters);
         Objects.requireNonNull(design, "design");
+        engines = List.copyOf(engines);
+    }
+
+    /**
+     * A sweep on its worlds' own engines.
+     *
+     * @param file the sweep file
+     * @param name the sweep's name
+     * @param description what it is for
+     * @param targets the targets
+     * @param parameters the varied parameters
+     * @param design how the variants are chosen
+     */
+    public SweepFile(
+            Path file,
+            String name,
+            String description,
+            List<TargetSpec> targets,
+            List<ParameterSpec> parameters,
+            Design design) {
+        this(file, name, description, targets, parameters, design, List.of());
+    }
+
+    /**
+     * The parameter columns of results.csv: {@code engine} first when the engine varies, then the
+     * numeric parameters in file order.
+     *
+     * @return the column names
+     */
+    public List<String> parameterColumns() {
+        List<String> out = new java.util.ArrayList<>();
+        if (!engines.isEmpty()) {
+            out.add(ENGINE);
+        }
+        parameters.forEach(p -> out.add(p.column()));
+        return out;
     }
 
     /**

@@ -30,6 +30,7 @@ import org.graspsim.core.Problem;
 import org.graspsim.core.SafeXml;
 import org.graspsim.core.SourceLocation;
 import org.graspsim.experiment.SettingsTrials;
+import org.graspsim.world.PhysicsEngine;
 import org.xml.sax.ErrorHandler;
 import org.xml.sax.SAXException;
 import org.xml.sax.SAXParseException;
@@ -67,6 +68,7 @@ public final class SweepReader {
         }
         Node root = tree();
         validate();
+        valueProblems(root);
         if (!problems.isEmpty()) {
             throw new InputFileException(problems);
         }
@@ -86,6 +88,8 @@ public final class SweepReader {
         List<SweepFile.ParameterSpec> parameters = new ArrayList<>();
         SweepFile.Design design = new SweepFile.Design(SweepFile.Design.Type.GRID, 0, 1, 1);
         Node designNode = null;
+        Node engineNode = null;
+        List<PhysicsEngine> engines = new ArrayList<>();
         Path dir = file.toAbsolutePath().getParent();
         for (Node c : root.children) {
             switch (c.name) {
@@ -128,7 +132,21 @@ public final class SweepReader {
                     designNode = c;
                     design = design(c);
                 }
-                case "parameter" -> parameter(c).ifPresent(parameters::add);
+                case "parameter" -> {
+                    if (c.attr("path").orElseThrow().equals(SweepFile.ENGINE)) {
+                        if (engineNode != null) {
+                            problem(
+                                    c,
+                                    "<parameter path=\"engine\"> is varied twice (also at line "
+                                            + engineNode.where.line()
+                                            + ")");
+                        }
+                        engineNode = c;
+                        engines.addAll(engines(c));
+                    } else {
+                        parameter(c).ifPresent(parameters::add);
+                    }
+                }
                 default -> problem(c, "unknown element <" + c.name + ">");
             }
         }
@@ -136,7 +154,97 @@ public final class SweepReader {
         if (!problems.isEmpty()) {
             throw new InputFileException(problems);
         }
-        return new SweepFile(file, name, description, targets, parameters, design);
+        return new SweepFile(file, name, description, targets, parameters, design, engines);
+    }
+
+    /**
+     * The engines of {@code <parameter path="engine"><values>jbullet bullet3</values>}: a
+     * categorical parameter, crossed with every variant of the design.
+     */
+    private List<PhysicsEngine> engines(Node c) {
+        Node v = c.children.get(0);
+        String at = "<parameter path=\"engine\">";
+        for (String a : List.of("op", "base")) {
+            if (c.attr(a).isPresent()) {
+                problem(
+                        c,
+                        at
+                                + ": "
+                                + a
+                                + "=\""
+                                + c.attr(a).get()
+                                + "\" does not apply to the engine (every"
+                                + " variant of the design runs on each engine listed)");
+            }
+        }
+        if (!v.name.equals("values")) {
+            problem(
+                    v,
+                    at
+                            + ": the engine takes <values> with engine names (valid: "
+                            + PhysicsEngine.names()
+                            + "), not <"
+                            + v.name
+                            + ">");
+            return List.of();
+        }
+        List<PhysicsEngine> out = new ArrayList<>();
+        for (String name : v.text.toString().strip().split("\\s+")) {
+            PhysicsEngine.byName(name).filter(e -> !out.contains(e)).ifPresent(out::add);
+        }
+        return out;
+    }
+
+    /**
+     * The {@code <values>} the schema lets through but that are not values: in {@code <parameter
+     * path="engine">} anything but an engine's name (or one listed twice), elsewhere anything but a
+     * number. Checked even when the schema found other problems, so that every one is reported.
+     */
+    private void valueProblems(Node root) {
+        for (Node c : root.children) {
+            if (!c.name.equals("parameter")
+                    || c.children.isEmpty()
+                    || !c.children.get(0).name.equals("values")) {
+                continue;
+            }
+            Node v = c.children.get(0);
+            String path = c.attr("path").orElse("");
+            List<PhysicsEngine> seen = new ArrayList<>();
+            for (String t : v.text.toString().strip().split("\\s+")) {
+                if (t.isEmpty()) {
+                    continue;
+                }
+                String at = "<parameter path=\"" + path + "\">: ";
+                if (path.equals(SweepFile.ENGINE)) {
+                    Optional<PhysicsEngine> e = PhysicsEngine.byName(t);
+                    if (e.isEmpty()) {
+                        problem(
+                                v,
+                                at
+                                        + "'"
+                                        + t
+                                        + "' is not an engine; valid: "
+                                        + PhysicsEngine.names());
+                    } else if (seen.contains(e.get())) {
+                        problem(v, at + e.get() + " is listed twice");
+                    } else {
+                        seen.add(e.get());
+                    }
+                } else {
+                    try {
+                        xsdDouble(t);
+                    } catch (NumberFormatException e) {
+                        problem(
+                                v,
+                                at
+                                        + "'"
+                                        + t
+                                        + "' is not a number (engine names are for"
+                                        + " <parameter path=\"engine\">)");
+                    }
+                }
+            }
+        }
     }
 
     private Map<String, String> vars(Node c) {
@@ -197,11 +305,17 @@ public final class SweepReader {
                         .orElse(OptionalInt.empty());
         SweepFile.Values values =
                 switch (v.name) {
-                    case "values" ->
-                            new SweepFile.Listed(
-                                    List.of(v.text.toString().strip().split("\\s+")).stream()
-                                            .map(SweepReader::xsdDouble)
-                                            .toList());
+                    case "values" -> {
+                        List<Double> list = new ArrayList<>();
+                        for (String t : v.text.toString().strip().split("\\s+")) {
+                            try {
+                                list.add(xsdDouble(t));
+                            } catch (NumberFormatException e) {
+                                // reported by valueProblems
+                            }
+                        }
+                        yield new SweepFile.Listed(list);
+                    }
                     case "range" -> {
                         double from = v.number("from");
                         double to = v.number("to");

@@ -32,6 +32,7 @@ final class SweepReport {
             int index,
             String target,
             int repetition,
+            String engine,
             Map<String, Double> parameters,
             Map<String, Double> criteria,
             String status,
@@ -39,28 +40,41 @@ final class SweepReport {
             String worker,
             String sha,
             String changes,
-            String error) {}
+            String error) {
+        /**
+         * What the summary, the plots' series and the heat maps group by: the target, and its
+         * engine when the sweep varies the engine.
+         */
+        String series() {
+            return engine.isEmpty() ? target : target + " on " + engine;
+        }
+    }
 
     /**
      * The rows of results.csv, sorted by variant.
      *
-     * @param parameters the parameter columns
+     * @param parameters the numeric parameter columns (not {@code engine})
      * @param criteria the criteria columns
      * @param rows the rows
      */
     record Data(List<String> parameters, List<String> criteria, List<Row> rows) {
-        static Data read(Path csv, List<String> parameters, List<String> criteria) {
+        static Data read(Path csv, List<String> columns, List<String> criteria) {
             List<Row> rows = new ArrayList<>();
             int p0 = ResultsCsv.LEADING.size();
-            int c0 = p0 + parameters.size();
+            int c0 = p0 + columns.size();
+            int e = columns.indexOf(SweepFile.ENGINE);
+            List<String> parameters =
+                    columns.stream().filter(c -> !c.equals(SweepFile.ENGINE)).toList();
             int t0 = c0 + criteria.size();
             for (List<String> r : ResultsCsv.rows(csv)) {
                 if (r.size() != t0 + ResultsCsv.TRAILING.size()) {
                     continue;
                 }
                 Map<String, Double> ps = new LinkedHashMap<>();
-                for (int i = 0; i < parameters.size(); i++) {
-                    ps.put(parameters.get(i), number(r.get(p0 + i)));
+                for (int i = 0; i < columns.size(); i++) {
+                    if (i != e) {
+                        ps.put(columns.get(i), number(r.get(p0 + i)));
+                    }
                 }
                 Map<String, Double> cs = new LinkedHashMap<>();
                 for (int i = 0; i < criteria.size(); i++) {
@@ -71,6 +85,7 @@ final class SweepReport {
                                 Integer.parseInt(r.get(0)),
                                 r.get(1),
                                 Integer.parseInt(r.get(2)),
+                                e < 0 ? "" : r.get(p0 + e),
                                 ps,
                                 cs,
                                 r.get(t0),
@@ -131,19 +146,23 @@ final class SweepReport {
                                 .mapToDouble(Row::wall)
                                 .filter(Double::isFinite)
                                 .sum()));
-        md.append("| target | variants | passed | success rate |");
+        boolean engines = data.rows().stream().anyMatch(r -> !r.engine().isEmpty());
+        md.append("| target |").append(engines ? " engine |" : "");
+        md.append(" variants | passed | success rate |");
         for (String c : data.criteria()) {
             md.append(' ').append(c).append(" (mean; min..max) |");
         }
-        md.append("\n|---|---|---|---|").append("---|".repeat(data.criteria().size())).append('\n');
+        md.append("\n|---|---|---|---|").append(engines ? "---|" : "");
+        md.append("---|".repeat(data.criteria().size())).append('\n');
         for (String t : targets()) {
-            List<Row> rows = data.rows().stream().filter(r -> r.target().equals(t)).toList();
+            List<Row> rows = data.rows().stream().filter(r -> r.series().equals(t)).toList();
             long passed = rows.stream().filter(r -> r.status().equals("pass")).count();
+            Row first = rows.get(0);
             md.append(
                     String.format(
                             Locale.ROOT,
                             "| %s | %d | %d | %.0f %% |",
-                            t,
+                            engines ? first.target() + " | " + first.engine() : t,
                             rows.size(),
                             passed,
                             100.0 * passed / Math.max(1, rows.size())));
@@ -182,7 +201,10 @@ final class SweepReport {
         }
         md.append(
                 "\nEach row of `results.csv` is reproduced alone by `graspsim scenario FILE"
-                        + " --set CHANGE ...` with the row's `changes` (scenario targets; the same"
+                        + (engines ? " --engine ENGINE" : "")
+                        + " --set CHANGE ...` with the row's "
+                        + (engines ? "`engine` and " : "")
+                        + "`changes` (scenario targets; the same"
                         + " result and, byte for byte, the timeline whose SHA-256 is"
                         + " `timeline_sha256`).\n");
         try {
@@ -200,8 +222,9 @@ final class SweepReport {
         }
     }
 
+    /** The targets, or with a varied engine each target on each engine, in first-seen order. */
     private List<String> targets() {
-        return data.rows().stream().map(Row::target).distinct().toList();
+        return data.rows().stream().map(Row::series).distinct().toList();
     }
 
     private List<String> varied() {
@@ -224,7 +247,7 @@ final class SweepReport {
                     rows.stream().map(r -> r.parameters().get(p)).distinct().count() <= DISCRETE;
             List<SweepPlots.Points> success = new ArrayList<>();
             for (String t : targets()) {
-                List<Row> tr = rows.stream().filter(r -> r.target().equals(t)).toList();
+                List<Row> tr = rows.stream().filter(r -> r.series().equals(t)).toList();
                 NavigableMap<Double, List<Row>> groups = groups(tr, p, discrete);
                 success.add(
                         new SweepPlots.Points(
@@ -259,7 +282,7 @@ final class SweepReport {
                             rows.stream()
                                     .filter(
                                             r ->
-                                                    r.target().equals(t)
+                                                    r.series().equals(t)
                                                             && Double.isFinite(r.criteria().get(c)))
                                     .toList();
                     if (tr.isEmpty()) {
@@ -318,7 +341,7 @@ final class SweepReport {
 
     private void heatMaps(Path dir, String px, String py) {
         for (String t : targets()) {
-            List<Row> tr = data.rows().stream().filter(r -> r.target().equals(t)).toList();
+            List<Row> tr = data.rows().stream().filter(r -> r.series().equals(t)).toList();
             Axis ax = new Axis(tr, px);
             Axis ay = new Axis(tr, py);
             Map<List<Double>, int[]> cells = new LinkedHashMap<>();

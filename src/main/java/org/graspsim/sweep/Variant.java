@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.Objects;
+import org.graspsim.world.PhysicsEngine;
 
 /**
  * One variant of a sweep: what it runs and the changes it runs with. It holds no simulator and
@@ -22,6 +23,8 @@ import java.util.Objects;
  * @param parameters the varied parameters' values by results.csv column
  * @param quick whether the quick durations apply
  * @param vars the target's {@code ${NAME}} values (criteria are named with them)
+ * @param engine the physics engine the variant runs on, null for its world's own (the sweep does
+ *     not vary the engine)
  */
 public record Variant(
         int index,
@@ -33,7 +36,8 @@ public record Variant(
         Changes changes,
         Map<String, Double> parameters,
         boolean quick,
-        Map<String, String> vars)
+        Map<String, String> vars,
+        PhysicsEngine engine)
         implements Serializable {
     private static final long serialVersionUID = 1L;
 
@@ -45,6 +49,15 @@ public record Variant(
         Objects.requireNonNull(changes, "changes");
         parameters = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(parameters));
         vars = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(vars));
+    }
+
+    /**
+     * The engine's name for results.csv.
+     *
+     * @return e.g. "bullet3", or "" for the world's own
+     */
+    public String engineName() {
+        return engine == null ? "" : engine.xmlName();
     }
 
     /**
@@ -66,6 +79,16 @@ public record Variant(
     public Variant relativeTo(Path root) {
         String rel = root.relativize(Path.of(file)).toString().replace('\\', '/');
         return new Variant(
-                index, label, kind, rel, experiment, repetition, changes, parameters, quick, vars);
+                index,
+                label,
+                kind,
+                rel,
+                experiment,
+                repetition,
+                changes,
+                parameters,
+                quick,
+                vars,
+                engine);
     }
 }

@@ -18,10 +18,11 @@ import org.graspsim.scenario.ScenarioRunner;
 import org.graspsim.scenario.Timeline;
 
 /**
- * Runs one variant in a simulator of its own, built for it from the files and thrown away after: a
- * scenario exactly as {@code graspsim scenario FILE --set CHANGE...} runs it (same reader, same
- * changes to the parsed world, same rig and runner), so the result is the same on any thread or
- * machine with the same engine; an experiment point through {@link SettingsTrials}.
+ * Runs one variant in a simulator of its own, built for it from the files and thrown away after, on
+ * the variant's engine (or its world's own): a scenario exactly as {@code graspsim scenario FILE
+ * [--engine E] --set CHANGE...} runs it (same reader, same changes to the parsed world, same rig
+ * and runner), so the result is the same on any thread or machine with the same engine; an
+ * experiment point through {@link SettingsTrials}.
  */
 public final class VariantRunner {
     private VariantRunner() {}
@@ -45,13 +46,14 @@ public final class VariantRunner {
                 double dt = v.changes().timestep(1.0 / 500);
                 int its = v.changes().iterations(80);
                 SettingsTrials.Outcome o =
-                        SettingsTrials.run(v.experiment(), v.path(root), dt, its, v.quick());
+                        SettingsTrials.run(
+                                v.experiment(), v.path(root), dt, its, v.quick(), v.engine());
                 o.values().forEach(x -> criteria.put(x.name(), x.value()));
                 passed = o.passed();
             } else {
                 Scenario s = v.changes().scenario(ScenarioReader.read(v.path(root)));
                 ScenarioResult r;
-                try (Rig rig = Rig.simulated(s, v.changes(), Optional.empty(), 1)) {
+                try (Rig rig = Rig.simulated(s, v.changes(), Optional.empty(), 1, v.engine())) {
                     r = ScenarioRunner.run(s, rig, v.quick(), line -> {});
                 }
                 for (CheckResult c : r.checks()) {

@@ -15,12 +15,15 @@ import org.graspsim.experiment.SettingsTrials;
 import org.graspsim.scenario.Expectation;
 import org.graspsim.scenario.Scenario;
 import org.graspsim.scenario.ScenarioReader;
+import org.graspsim.world.PhysicsEngine;
 
 /**
- * Expands a sweep file's design into its variants, and names the criteria columns. Random values
- * come from a {@link SplittableRandom} seeded with the design's seed, drawn in a fixed order (per
- * target: variant by variant, parameter by parameter), so the same file always gives the same
- * variants; every target of a random design gets the same draws.
+ * Expands a sweep file's design into its variants, and names the criteria columns. A varied engine
+ * is crossed with the design whatever its type: per target, every variant of the design runs on
+ * each engine in turn (the same values on each, so the engines are compared on the same variants).
+ * Random values come from a {@link SplittableRandom} seeded with the design's seed, drawn in a
+ * fixed order (per target: variant by variant, parameter by parameter), so the same file always
+ * gives the same variants; every target of a random design gets the same draws.
  */
 public final class Variants {
     private static final Pattern VAR = Pattern.compile("\\$\\{([^}]*)}");
@@ -38,32 +41,39 @@ public final class Variants {
     public static List<Variant> expand(SweepFile sweep, boolean quick) {
         List<Variant> out = new ArrayList<>();
         List<Problem> problems = new ArrayList<>();
+        List<PhysicsEngine> engines =
+                sweep.engines().isEmpty()
+                        ? java.util.Collections.singletonList(null)
+                        : sweep.engines();
         for (SweepFile.TargetSpec t : sweep.targets()) {
-            for (double[] combo : combinations(sweep)) {
-                for (int rep = 1; rep <= sweep.design().repetitions(); rep++) {
-                    List<Change> changes = new ArrayList<>();
-                    Map<String, Double> values = new LinkedHashMap<>();
-                    for (int i = 0; i < combo.length; i++) {
-                        SweepFile.ParameterSpec p = sweep.parameters().get(i);
-                        try {
-                            changes.add(new Change(fill(p.path(), t), p.op(), combo[i]));
-                        } catch (org.graspsim.core.InputException e) {
-                            problems.add(new Problem(p.where(), e.getMessage()));
+            for (PhysicsEngine engine : engines) {
+                for (double[] combo : combinations(sweep)) {
+                    for (int rep = 1; rep <= sweep.design().repetitions(); rep++) {
+                        List<Change> changes = new ArrayList<>();
+                        Map<String, Double> values = new LinkedHashMap<>();
+                        for (int i = 0; i < combo.length; i++) {
+                            SweepFile.ParameterSpec p = sweep.parameters().get(i);
+                            try {
+                                changes.add(new Change(fill(p.path(), t), p.op(), combo[i]));
+                            } catch (org.graspsim.core.InputException e) {
+                                problems.add(new Problem(p.where(), e.getMessage()));
+                            }
+                            values.put(p.column(), combo[i]);
                         }
-                        values.put(p.column(), combo[i]);
+                        out.add(
+                                new Variant(
+                                        out.size() + 1,
+                                        t.label(),
+                                        t.kind(),
+                                        t.file().toString(),
+                                        t.experiment(),
+                                        rep,
+                                        new Changes(changes),
+                                        values,
+                                        quick,
+                                        t.vars(),
+                                        engine));
                     }
-                    out.add(
-                            new Variant(
-                                    out.size() + 1,
-                                    t.label(),
-                                    t.kind(),
-                                    t.file().toString(),
-                                    t.experiment(),
-                                    rep,
-                                    new Changes(changes),
-                                    values,
-                                    quick,
-                                    t.vars()));
                 }
             }
         }

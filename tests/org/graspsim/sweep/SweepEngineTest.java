@@ -1,0 +1,138 @@
+package org.graspsim.sweep;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.graspsim.core.InputFileException;
+import org.graspsim.world.PhysicsEngine;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The engine as a sweep parameter: {@code <parameter path="engine"><values>jbullet
+ * bullet3</values>} is crossed with every design; a bad engine is a located error naming the valid
+ * ones.
+ */
+class SweepEngineTest {
+    @TempDir Path dir;
+
+    @BeforeEach
+    void files() throws IOException {
+        SweepFixture.write(dir);
+    }
+
+    private SweepFile read(String body) throws IOException {
+        return SweepReader.read(
+                Files.writeString(
+                        dir.resolve("sw.xml"),
+                        "<sweep>\n  <scenario file=\"s.xml\"/>\n" + body + "</sweep>\n"));
+    }
+
+    private static List<String> engines(List<Variant> v) {
+        return v.stream().map(Variant::engineName).toList();
+    }
+
+    @Test
+    void gridCrossesTheEngineWithTheOtherParameters() throws IOException {
+        SweepFile s =
+                read(
+                        """
+                          <parameter path="engine"><values>jbullet bullet3</values></parameter>
+                          <parameter path="iterations"><values>10 20 30</values></parameter>
+                        """);
+        assertEquals(List.of(PhysicsEngine.JBULLET, PhysicsEngine.BULLET3), s.engines());
+        assertEquals(List.of("engine", "iterations"), s.parameterColumns());
+        List<Variant> v = Variants.expand(s, true);
+        assertEquals(6, v.size());
+        assertEquals(
+                List.of("jbullet", "jbullet", "jbullet", "bullet3", "bullet3", "bullet3"),
+                engines(v));
+        assertEquals(v.get(0).changes(), v.get(3).changes());
+        assertEquals("iterations=20", v.get(4).changes().toString());
+        // handed out interleaved across engines too
+        assertEquals(
+                List.of(1, 4, 2, 5),
+                Sweep.interleaved(v).stream().limit(4).map(Variant::index).toList());
+    }
+
+    @Test
+    void oneAtATimeAndRandomRunEveryPointOnEachEngine() throws IOException {
+        SweepFile one =
+                read(
+                        """
+                          <design type="oneAtATime"/>
+                          <parameter path="engine"><values>bullet3 jbullet</values></parameter>
+                          <parameter path="iterations" base="20"><values>10 20 30</values></parameter>
+                          <parameter path="timestep" base="0.002"><values>0.002 0.004</values></parameter>
+                        """);
+        List<Variant> v = Variants.expand(one, true);
+        // 4 distinct one-at-a-time points (the base once), each on both engines
+        assertEquals(8, v.size());
+        assertEquals("bullet3", v.get(0).engineName());
+        assertEquals("jbullet", v.get(4).engineName());
+        for (int i = 0; i < 4; i++) {
+            assertEquals(v.get(i).changes(), v.get(i + 4).changes());
+        }
+        SweepFile random =
+                read(
+                        """
+                          <design type="random" samples="3" seed="7"/>
+                          <parameter path="engine"><values>jbullet bullet3</values></parameter>
+                          <parameter path="prototype[crate].mass" op="scale"><uniform min="0.5" max="1.5"/></parameter>
+                        """);
+        List<Variant> r = Variants.expand(random, true);
+        assertEquals(6, r.size());
+        for (int i = 0; i < 3; i++) {
+            assertEquals(r.get(i).parameters(), r.get(i + 3).parameters(), "the same draws");
+        }
+    }
+
+    @Test
+    void withoutTheEngineParameterVariantsRunOnTheWorldsOwn() throws IOException {
+        SweepFile s = read("  <parameter path=\"iterations\"><values>10</values></parameter>\n");
+        assertEquals(List.of(), s.engines());
+        assertEquals(List.of("iterations"), s.parameterColumns());
+        assertNull(Variants.expand(s, true).get(0).engine());
+    }
+
+    @Test
+    void aBadEngineIsALocatedErrorNamingTheValidOnes() throws IOException {
+        InputFileException e =
+                assertThrows(
+                        InputFileException.class,
+                        () ->
+                                read(
+                                        """
+                                          <parameter path="engine"><values>jbullet physx</values></parameter>
+                                          <parameter path="iterations"><values>10 jbullet</values></parameter>
+                                        """));
+        String m = e.getMessage();
+        assertTrue(
+                m.contains("sw.xml:3:")
+                        && m.contains(
+                                "<parameter path=\"engine\">: 'physx' is not an engine; valid:"
+                                        + " jbullet, bullet3"),
+                m);
+        assertTrue(m.contains("sw.xml:4:") && m.contains("'jbullet' is not a number"), m);
+        InputFileException twice =
+                assertThrows(
+                        InputFileException.class,
+                        () ->
+                                read(
+                                        """
+                                          <parameter path="engine"><values>bullet3</values></parameter>
+                                          <parameter path="engine" base="1"><range from="1" to="2" steps="2"/></parameter>
+                                        """));
+        String t = twice.getMessage();
+        assertTrue(t.contains("sw.xml:4:") && t.contains("varied twice (also at line 3)"), t);
+        assertTrue(t.contains("takes <values> with engine names (valid: jbullet, bullet3)"), t);
+        assertTrue(t.contains("base=\"1\" does not apply to the engine"), t);
+    }
+}
