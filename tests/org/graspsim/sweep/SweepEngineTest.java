@@ -1,6 +1,7 @@
 package org.graspsim.sweep;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -9,6 +10,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Map;
 import org.graspsim.core.InputFileException;
 import org.graspsim.world.PhysicsEngine;
 import org.junit.jupiter.api.BeforeEach;
@@ -100,6 +102,57 @@ class SweepEngineTest {
         assertEquals(List.of(), s.engines());
         assertEquals(List.of("iterations"), s.parameterColumns());
         assertNull(Variants.expand(s, true).get(0).engine());
+    }
+
+    @Test
+    void theShippedEngineSweepIsThreePlacementsOnEachEngine() {
+        SweepFile s =
+                SweepReader.read(
+                        Path.of(System.getProperty("graspsim.root", "."))
+                                .resolve("sweeps/grasp-lift-engines.xml"));
+        List<Variant> v = Variants.expand(s, false);
+        assertEquals(6, v.size());
+        assertEquals(
+                List.of("jbullet", "jbullet", "jbullet", "bullet3", "bullet3", "bullet3"),
+                engines(v));
+    }
+
+    /** An experiment point runs on the variant's engine too (here the arm swing, quick). */
+    @Test
+    void anExperimentPointRunsOnEachEngine() throws IOException {
+        Path worlds = Path.of(System.getProperty("graspsim.root", "."), "worlds").toAbsolutePath();
+        Path sweep =
+                Files.writeString(
+                        dir.resolve("e.xml"),
+                        """
+                        <sweep>
+                          <experiment name="arm-swing" worlds="%s"/>
+                          <parameter path="engine"><values>jbullet bullet3</values></parameter>
+                          <parameter path="stepsPerSecond"><values>100</values></parameter>
+                        </sweep>
+                        """
+                                .formatted(worlds));
+        SweepFixture.Run r =
+                SweepFixture.main(
+                        "sweep",
+                        sweep.toString(),
+                        "--workers",
+                        "2",
+                        "--quick",
+                        "--out",
+                        dir.resolve("out").toString());
+        assertEquals(0, r.code(), r.err());
+        Path csv = dir.resolve("out/results.csv");
+        List<String> h = SweepDeterminismTest.header(csv);
+        Map<Integer, List<String>> rows = SweepDeterminismTest.rows(csv);
+        assertEquals("jbullet", rows.get(1).get(h.indexOf("engine")));
+        assertEquals("bullet3", rows.get(2).get(h.indexOf("engine")));
+        double a = Double.parseDouble(rows.get(1).get(h.indexOf("ffj3_max_error")));
+        double b = Double.parseDouble(rows.get(2).get(h.indexOf("ffj3_max_error")));
+        assertTrue(Double.isFinite(a) && Double.isFinite(b), rows.toString());
+        assertNotEquals(a, b, "the two engines give the same FFJ3 error: " + rows);
+        String report = Files.readString(dir.resolve("out/report.md"));
+        assertTrue(report.contains("| arm-swing | bullet3 | 1 |"), report);
     }
 
     @Test
