@@ -190,6 +190,69 @@ class ClusterFailoverTest {
         }
     }
 
+    /** A member runs each variant on the variant's engine: the rows are the local run's. */
+    @Test
+    @Timeout(value = 240, unit = TimeUnit.SECONDS)
+    void aMemberRunsEachVariantOnItsEngine() throws Exception {
+        SweepFixture.write(dir);
+        Path sweep =
+                Files.writeString(
+                        dir.resolve("engines.xml"),
+                        """
+                        <sweep name="engines">
+                          <scenario file="s.xml"/>
+                          <parameter path="engine"><values>jbullet bullet3</values></parameter>
+                          <parameter path="instance[dropper].position.x" op="add"><values>0 4</values></parameter>
+                        </sweep>
+                        """);
+        String cluster = "graspsim-test-" + UUID.randomUUID();
+        int[] ports = {freePort(), freePort()};
+        String join = "127.0.0.1:" + ports[0] + ",127.0.0.1:" + ports[1];
+        worker(cluster, join, ports[0]);
+        Path out = dir.resolve("cluster");
+        SweepFixture.Run run =
+                SweepFixture.main(
+                        "sweep",
+                        sweep.toString(),
+                        "--quick",
+                        "--join",
+                        join,
+                        "--cluster-name",
+                        cluster,
+                        "--port",
+                        Integer.toString(ports[1]),
+                        "--out",
+                        out.toString(),
+                        "--wait",
+                        "60");
+        assertEquals(0, run.code(), run.err());
+        SweepFixture.Run local =
+                SweepFixture.main(
+                        "sweep",
+                        sweep.toString(),
+                        "--quick",
+                        "--workers",
+                        "1",
+                        "--out",
+                        dir.resolve("local").toString());
+        assertEquals(0, local.code(), local.err());
+        List<String> header = SweepDeterminismTest.header(out.resolve("results.csv"));
+        Map<Integer, List<String>> rows = SweepDeterminismTest.rows(out.resolve("results.csv"));
+        Map<Integer, List<String>> here =
+                SweepDeterminismTest.rows(dir.resolve("local/results.csv"));
+        assertEquals(List.of(1, 2, 3, 4), List.copyOf(rows.keySet()));
+        assertEquals("bullet3", rows.get(3).get(header.indexOf("engine")));
+        for (int i : rows.keySet()) {
+            List<String> a = new ArrayList<>(rows.get(i));
+            List<String> b = new ArrayList<>(here.get(i));
+            for (int c : List.of(header.indexOf("wall_s"), header.indexOf("worker"))) {
+                a.set(c, "");
+                b.set(c, "");
+            }
+            assertEquals(b, a, "variant " + i + " on the cluster and locally");
+        }
+    }
+
     private static String address(String upLine) {
         // "graspsim worker UP [127.0.0.1]:5701, cluster ..."
         return upLine.substring("graspsim worker UP ".length(), upLine.indexOf(','));

@@ -97,6 +97,22 @@ class SweepEngineTest {
     }
 
     @Test
+    void aVariantShipsWithItsEngine() throws Exception {
+        SweepFile s = read("  <parameter path=\"engine\"><values>bullet3</values></parameter>\n");
+        Variant v = Variants.expand(s, true).get(0).relativeTo(dir);
+        assertEquals(PhysicsEngine.BULLET3, v.engine());
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+        try (java.io.ObjectOutputStream o = new java.io.ObjectOutputStream(bytes)) {
+            o.writeObject(v);
+        }
+        try (java.io.ObjectInputStream in =
+                new java.io.ObjectInputStream(
+                        new java.io.ByteArrayInputStream(bytes.toByteArray()))) {
+            assertEquals(v, in.readObject());
+        }
+    }
+
+    @Test
     void withoutTheEngineParameterVariantsRunOnTheWorldsOwn() throws IOException {
         SweepFile s = read("  <parameter path=\"iterations\"><values>10</values></parameter>\n");
         assertEquals(List.of(), s.engines());
