@@ -112,6 +112,62 @@ class SweepEngineTest {
         }
     }
 
+    /** --resume runs what is missing and refuses results run on another engine. */
+    @Test
+    void resumeChecksEachVariantsEngine() throws IOException {
+        String body =
+                """
+                <sweep>
+                  <scenario file="s.xml"/>
+                  <parameter path="engine"><values>jbullet bullet3</values></parameter>
+                  <parameter path="iterations"><values>20</values></parameter>
+                </sweep>
+                """;
+        Path sweep = Files.writeString(dir.resolve("r.xml"), body);
+        String out = dir.resolve("out").toString();
+        SweepFixture.Run first =
+                SweepFixture.main("sweep", sweep.toString(), "--out", out, "--quick");
+        assertEquals(0, first.code(), first.err());
+        Path csv = dir.resolve("out/results.csv");
+        Map<Integer, List<String>> all = SweepDeterminismTest.rows(csv);
+        List<String> lines = Files.readAllLines(csv);
+        Files.writeString(
+                csv,
+                lines.stream()
+                        .filter(l -> !l.startsWith("2,"))
+                        .map(l -> l + "\n")
+                        .reduce("", String::concat));
+        SweepFixture.Run resumed =
+                SweepFixture.main("sweep", sweep.toString(), "--out", out, "--quick", "--resume");
+        assertEquals(0, resumed.code(), resumed.err());
+        assertTrue(resumed.out().contains("2 variants (1 ran now, 1 already"), resumed.out());
+        assertEquals(all, withoutWall(SweepDeterminismTest.rows(csv), all));
+
+        Files.writeString(sweep, body.replace("jbullet bullet3", "bullet3 jbullet"));
+        SweepFixture.Run swapped =
+                SweepFixture.main("sweep", sweep.toString(), "--out", out, "--quick", "--resume");
+        assertEquals(2, swapped.code());
+        assertTrue(
+                swapped.err().contains("variant 1 was run with '--engine jbullet iterations=20'"),
+                swapped.err());
+    }
+
+    /** The rows with their wall time and worker taken from {@code like} (those differ by run). */
+    private static Map<Integer, List<String>> withoutWall(
+            Map<Integer, List<String>> rows, Map<Integer, List<String>> like) {
+        Map<Integer, List<String>> out = new java.util.TreeMap<>();
+        rows.forEach(
+                (i, r) -> {
+                    List<String> c = new java.util.ArrayList<>(r);
+                    int n = c.size();
+                    // wall_s, worker are the 5th- and 4th-last cells
+                    c.set(n - 5, like.get(i).get(n - 5));
+                    c.set(n - 4, like.get(i).get(n - 4));
+                    out.put(i, c);
+                });
+        return out;
+    }
+
     @Test
     void withoutTheEngineParameterVariantsRunOnTheWorldsOwn() throws IOException {
         SweepFile s = read("  <parameter path=\"iterations\"><values>10</values></parameter>\n");
