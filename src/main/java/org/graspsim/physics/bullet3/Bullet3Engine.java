@@ -475,19 +475,23 @@ public final class Bullet3Engine {
      */
     private static New6Dof motorConstraint(
             PhysicsRigidBody a, PhysicsRigidBody b, Pose inA, Pose inB) {
-        New6Dof d =
-                new New6Dof(
-                        a,
-                        b,
-                        Jme.vector(inA.position()),
-                        Jme.vector(inB.position()),
-                        Jme.matrix(inA.rotation()),
-                        Jme.matrix(inB.rotation()),
-                        RotationOrder.XYZ);
+        New6Dof d = sixDof(a, b, inA, inB);
         for (int dof = 0; dof < 6; dof++) {
             free(d, dof);
         }
         return d;
+    }
+
+    /** A {@link New6Dof} on the joint frames (Euler order XYZ), its DOFs as Bullet leaves them. */
+    private static New6Dof sixDof(PhysicsRigidBody a, PhysicsRigidBody b, Pose inA, Pose inB) {
+        return new New6Dof(
+                a,
+                b,
+                Jme.vector(inA.position()),
+                Jme.vector(inB.position()),
+                Jme.matrix(inA.rotation()),
+                Jme.matrix(inB.rotation()),
+                RotationOrder.XYZ);
     }
 
     /**
@@ -520,15 +524,7 @@ public final class Bullet3Engine {
                     Jme.vector(inA.transformVector(Vec3.Z)),
                     Jme.vector(inB.transformVector(Vec3.Z)));
         }
-        New6Dof d =
-                new New6Dof(
-                        a,
-                        b,
-                        Jme.vector(inA.position()),
-                        Jme.vector(inB.position()),
-                        Jme.matrix(inA.rotation()),
-                        Jme.matrix(inB.rotation()),
-                        RotationOrder.XYZ);
+        New6Dof d = sixDof(a, b, inA, inB);
         for (int dof = 0; dof < 6; dof++) {
             lock(d, dof);
         }
