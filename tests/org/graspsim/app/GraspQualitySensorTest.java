@@ -89,8 +89,9 @@ class GraspQualitySensorTest {
 
     /**
      * The held precision grasp of thesis fig. 7.7 (worlds/grasp-fig7.7.xml) with the sensor added
-     * to the block's prototype: recorded, read back and exported, the quality channel shows force
-     * closure with a positive epsilon once the fingers, closing from the open start, hold it.
+     * to the block's prototype: recorded, read back, replayed and exported, the quality channel
+     * shows force closure with a positive epsilon once the fingers, closing from the open start,
+     * hold it.
      */
     @Test
     void heldGraspIsRecordedAsForceClosure() throws IOException {
@@ -121,6 +122,11 @@ class GraspQualitySensorTest {
         CommandLineTest.Result info = CommandLineTest.run("log", "info", log.toString());
         assertEquals(0, info.code(), info.err());
         assertTrue(info.out().contains("object/quality"), info.out());
+        // the log with its quality channel replays: its joint targets go to the robot
+        CommandLineTest.Result replay =
+                CommandLineTest.run("replay", log.toString(), "--robot", "mock");
+        assertEquals(0, replay.code(), replay.out() + replay.err());
+        assertTrue(replay.out().matches("(?s).*sent [1-9][0-9]* targets.*"), replay.out());
         Path csv = dir.resolve("fig77.csv");
         CommandLineTest.Result c =
                 CommandLineTest.run(
