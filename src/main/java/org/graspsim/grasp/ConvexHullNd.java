@@ -476,7 +476,7 @@ public final class ConvexHullNd {
             double bestDistance = 0;
             double[] bestResidual = null;
             for (int p = 0; p < points.length; p++) {
-                double[] r = residual(points[p], origin, basis);
+                double[] r = LinearAlgebra.residual(points[p], origin, basis);
                 double d = LinearAlgebra.norm(r);
                 if (d > bestDistance) {
                     bestDistance = d;
@@ -499,39 +499,12 @@ public final class ConvexHullNd {
         return chosen;
     }
 
-    private double[] residual(double[] x, double[] origin, List<double[]> basis) {
-        double[] r = new double[dim];
-        for (int c = 0; c < dim; c++) {
-            r[c] = x[c] - origin[c];
-        }
-        for (int pass = 0; pass < 2; pass++) {
-            for (double[] b : basis) {
-                double s = LinearAlgebra.dot(r, b);
-                for (int c = 0; c < dim; c++) {
-                    r[c] -= s * b[c];
-                }
-            }
-        }
-        return r;
-    }
-
     /** A unit vector orthogonal to the basis, with the flat through origin at offset &le; 0. */
     private double[] complement(List<double[]> basis, double[] origin) {
-        double[] best = null;
-        double bestNorm = -1;
-        for (int axis = 0; axis < dim; axis++) {
-            double[] e = new double[dim];
-            e[axis] = 1;
-            double[] r = residual(e, new double[dim], basis);
-            // residual() subtracts origin; e - 0 projected
-            double n = LinearAlgebra.norm(r);
-            if (n > bestNorm) {
-                bestNorm = n;
-                best = r;
-            }
-        }
+        double[] best = LinearAlgebra.mostOrthogonalAxis(dim, basis);
+        double bestNorm = LinearAlgebra.norm(best);
         // the component of the origin point orthogonal to the flat, if any, fixes the sign
-        double[] toFlat = residual(origin, new double[dim], basis);
+        double[] toFlat = LinearAlgebra.residual(origin, new double[dim], basis);
         double along = LinearAlgebra.norm(toFlat);
         if (along > tolerance * 100) {
             best = toFlat;

@@ -1,5 +1,7 @@
 package org.graspsim.grasp;
 
+import java.util.List;
+
 /** Small dense linear algebra for the grasp analysis (Gaussian elimination with pivoting). */
 final class LinearAlgebra {
     private LinearAlgebra() {}
@@ -22,6 +24,55 @@ final class LinearAlgebra {
      * @param m a square matrix (overwritten)
      * @return det m
      */
+    /**
+     * The part of {@code x − origin} orthogonal to an orthonormal basis (Gram–Schmidt, two passes
+     * for round-off).
+     *
+     * @param x the point
+     * @param origin the flat's origin
+     * @param basis orthonormal vectors of x's length
+     * @return a new vector
+     */
+    static double[] residual(double[] x, double[] origin, List<double[]> basis) {
+        double[] r = new double[x.length];
+        for (int c = 0; c < x.length; c++) {
+            r[c] = x[c] - origin[c];
+        }
+        for (int pass = 0; pass < 2; pass++) {
+            for (double[] b : basis) {
+                double s = dot(r, b);
+                for (int c = 0; c < r.length; c++) {
+                    r[c] -= s * b[c];
+                }
+            }
+        }
+        return r;
+    }
+
+    /**
+     * The coordinate axis with the largest part orthogonal to an orthonormal basis, that part (not
+     * normalised).
+     *
+     * @param dim the dimension
+     * @param basis orthonormal vectors, fewer than dim
+     * @return a new vector
+     */
+    static double[] mostOrthogonalAxis(int dim, List<double[]> basis) {
+        double[] best = null;
+        double bestNorm = -1;
+        for (int axis = 0; axis < dim; axis++) {
+            double[] e = new double[dim];
+            e[axis] = 1;
+            double[] r = residual(e, new double[dim], basis);
+            double n = norm(r);
+            if (n > bestNorm) {
+                bestNorm = n;
+                best = r;
+            }
+        }
+        return best;
+    }
+
     static double determinant(double[][] m) {
         int n = m.length;
         double det = 1;

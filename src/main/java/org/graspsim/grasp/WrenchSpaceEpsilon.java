@@ -130,7 +130,7 @@ final class WrenchSpaceEpsilon {
         simplex[0] = corral[0];
         int k = 1;
         for (int i = 1; i < corral.length; i++) {
-            double[] r = residual(points[corral[i]], origin, basis);
+            double[] r = LinearAlgebra.residual(points[corral[i]], origin, basis);
             double n = LinearAlgebra.norm(r);
             if (n > 100 * tolerance) {
                 scale(r, 1 / n);
@@ -143,7 +143,7 @@ final class WrenchSpaceEpsilon {
             double bestDistance = 100 * tolerance;
             double[] bestResidual = null;
             for (int p = 0; p < points.length; p++) {
-                double[] r = residual(points[p], origin, basis);
+                double[] r = LinearAlgebra.residual(points[p], origin, basis);
                 double d = LinearAlgebra.norm(r);
                 if (d > bestDistance) {
                     bestDistance = d;
@@ -167,37 +167,10 @@ final class WrenchSpaceEpsilon {
         }
     }
 
-    private static double[] residual(double[] x, double[] origin, List<double[]> basis) {
-        double[] r = new double[x.length];
-        for (int c = 0; c < x.length; c++) {
-            r[c] = x[c] - origin[c];
-        }
-        for (int pass = 0; pass < 2; pass++) {
-            for (double[] b : basis) {
-                double s = LinearAlgebra.dot(r, b);
-                for (int c = 0; c < r.length; c++) {
-                    r[c] -= s * b[c];
-                }
-            }
-        }
-        return r;
-    }
-
     /** A unit vector orthogonal to the basis (the coordinate axis with the largest residual). */
     private static double[] orthogonal(int dim, List<double[]> basis) {
-        double[] best = null;
-        double bestNorm = -1;
-        for (int axis = 0; axis < dim; axis++) {
-            double[] e = new double[dim];
-            e[axis] = 1;
-            double[] r = residual(e, new double[dim], basis);
-            double n = LinearAlgebra.norm(r);
-            if (n > bestNorm) {
-                bestNorm = n;
-                best = r;
-            }
-        }
-        scale(best, 1 / bestNorm);
+        double[] best = LinearAlgebra.mostOrthogonalAxis(dim, basis);
+        scale(best, 1 / LinearAlgebra.norm(best));
         return best;
     }
 }
