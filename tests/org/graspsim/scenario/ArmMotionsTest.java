@@ -7,16 +7,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Optional;
-import java.util.Set;
 import org.graspsim.core.InputFileException;
-import org.graspsim.core.math.Pose;
-import org.graspsim.core.math.Quat;
 import org.graspsim.core.math.Vec3;
-import org.graspsim.kinematics.CartesianPath;
-import org.graspsim.robot.Robot;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -69,55 +62,6 @@ class ArmMotionsTest {
         return ScenarioReader.read(f);
     }
 
-    /** A rig that records the tool's pose after every step. */
-    private static final class Recording implements Rig {
-        final Rig rig;
-        final List<Vec3> positions = new ArrayList<>();
-        final List<Quat> rotations = new ArrayList<>();
-
-        Recording(Rig rig) {
-            this.rig = rig;
-        }
-
-        @Override
-        public String description() {
-            return rig.description();
-        }
-
-        @Override
-        public List<Robot> robots() {
-            return rig.robots();
-        }
-
-        @Override
-        public double timestep() {
-            return rig.timestep();
-        }
-
-        @Override
-        public void step() {
-            rig.step();
-            Pose p = rig.bodies().orElseThrow().prototypePose("tool");
-            positions.add(p.position());
-            rotations.add(p.rotation());
-        }
-
-        @Override
-        public Optional<BodyProbe> bodies() {
-            return rig.bodies();
-        }
-
-        @Override
-        public Set<String> robotBodies() {
-            return rig.robotBodies();
-        }
-
-        @Override
-        public void close() {
-            rig.close();
-        }
-    }
-
     @Test
     void twentyCentimetresStayOnTheLine() throws IOException {
         // joint move to the tool pointing down in front (flange at 0 69.7 48) and settle, a
@@ -135,7 +79,7 @@ class ArmMotionsTest {
                 <moveBy body="tool" duration="2" position="20 0 0"/>
                 <wait duration="0.1"/>
                 """);
-        try (Recording rig = new Recording(Rig.simulated(s, Optional.empty(), 1))) {
+        try (ToolTrace rig = new ToolTrace(Rig.simulated(s, Optional.empty(), 1))) {
             ScenarioRunner.run(s, rig, false, m -> {});
             assertEquals(2550, rig.positions.size());
             Vec3 start = new Vec3(0, 69.7, 48);
@@ -148,9 +92,9 @@ class ArmMotionsTest {
                     rig.positions.get(1499).distance(a) < 0.01, rig.positions.get(1499).toString());
             assertTrue(
                     rig.positions.get(2549).distance(b) < 1e-3, rig.positions.get(2549).toString());
-            double worst = worstOffLine(rig.positions.subList(1500, 2550), a, b);
+            double worst = ToolTrace.worstOffLine(rig.positions.subList(1500, 2550), a, b);
             assertTrue(worst < 0.1, "20 cm moveBy: " + worst * 10 + " mm off the line");
-            double worst1 = worstOffLine(rig.positions.subList(750, 1500), start, a);
+            double worst1 = ToolTrace.worstOffLine(rig.positions.subList(750, 1500), start, a);
             assertTrue(worst1 < 0.1, "moveTo: " + worst1 * 10 + " mm off the line");
             // the orientation is held: the tool's +y still points down (within 0.1 deg while
             // the motors follow, 0.001 deg at rest)
@@ -162,11 +106,6 @@ class ArmMotionsTest {
                     rig.rotations.get(2549).rotate(Vec3.Y).distance(new Vec3(0, -1, 0))
                             < Math.toRadians(0.001));
         }
-    }
-
-    private static double worstOffLine(List<Vec3> positions, Vec3 a, Vec3 b) {
-        CartesianPath line = new CartesianPath(Pose.of(a), Pose.of(b));
-        return positions.stream().mapToDouble(line::distanceFromLine).max().orElseThrow();
     }
 
     @Test

@@ -6,14 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Optional;
-import java.util.Set;
-import org.graspsim.core.math.Pose;
 import org.graspsim.core.math.Vec3;
-import org.graspsim.kinematics.CartesianPath;
-import org.graspsim.robot.Robot;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -73,7 +67,7 @@ class DynamicArmMotionTest {
                 </scenario>
                 """);
         Scenario s = ScenarioReader.read(f);
-        try (Recording rig = new Recording(Rig.simulated(s, Optional.empty(), 1))) {
+        try (ToolTrace rig = new ToolTrace(Rig.simulated(s, Optional.empty(), 1))) {
             ScenarioRunner.run(s, rig, false, m -> {});
             assertEquals(3250, rig.positions.size());
             // the tool pointing down (S2 + E1 + H1 = 180) in front of the arm: FK of the
@@ -81,9 +75,9 @@ class DynamicArmMotionTest {
             Vec3 start = rig.positions.get(999);
             Vec3 a = start.plus(new Vec3(0, -10, 0));
             Vec3 b = a.plus(new Vec3(20, 0, 0));
-            double down = worstOffLine(rig.positions.subList(1000, 1750), start, a);
+            double down = ToolTrace.worstOffLine(rig.positions.subList(1000, 1750), start, a);
             double atA = rig.positions.get(1999).distance(a);
-            double off = worstOffLine(rig.positions.subList(2000, 3000), a, b);
+            double off = ToolTrace.worstOffLine(rig.positions.subList(2000, 3000), a, b);
             double atB = rig.positions.get(3249).distance(b);
             System.out.printf(
                     "dynamic arm: down %.3f mm off the line, %.3f mm from its end;"
@@ -97,57 +91,6 @@ class DynamicArmMotionTest {
             assertTrue(
                     atB < 0.1,
                     "0.5 s after the sideways move the tool is " + atB * 10 + " mm from its end");
-        }
-    }
-
-    private static double worstOffLine(List<Vec3> positions, Vec3 a, Vec3 b) {
-        CartesianPath line = new CartesianPath(Pose.of(a), Pose.of(b));
-        return positions.stream().mapToDouble(line::distanceFromLine).max().orElseThrow();
-    }
-
-    /** A rig that records the tool's position after every step. */
-    private static final class Recording implements Rig {
-        final Rig rig;
-        final List<Vec3> positions = new ArrayList<>();
-
-        Recording(Rig rig) {
-            this.rig = rig;
-        }
-
-        @Override
-        public String description() {
-            return rig.description();
-        }
-
-        @Override
-        public List<Robot> robots() {
-            return rig.robots();
-        }
-
-        @Override
-        public double timestep() {
-            return rig.timestep();
-        }
-
-        @Override
-        public void step() {
-            rig.step();
-            positions.add(rig.bodies().orElseThrow().prototypePose("tool").position());
-        }
-
-        @Override
-        public Optional<BodyProbe> bodies() {
-            return rig.bodies();
-        }
-
-        @Override
-        public Set<String> robotBodies() {
-            return rig.robotBodies();
-        }
-
-        @Override
-        public void close() {
-            rig.close();
         }
     }
 }
